@@ -1,0 +1,1 @@
+# coupling/field: to be filled in

@@ -1,0 +1,1 @@
+# coupling/physics: to be filled in

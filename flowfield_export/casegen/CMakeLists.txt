@@ -1,0 +1,1 @@
+# flowfield_export/casegen: to be filled in

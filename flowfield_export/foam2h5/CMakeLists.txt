@@ -1,0 +1,1 @@
+# flowfield_export/foam2h5: to be filled in

@@ -1,0 +1,1 @@
+# liggghts_plugins: to be filled in

@@ -1,0 +1,1 @@
+# tests/casegen: to be filled in

@@ -1,0 +1,1 @@
+# tests/field: to be filled in
