@@ -1,1 +1,63 @@
-# liggghts_plugins: to be filled in
+# liggghts_plugins/: erodem's LIGGGHTS styles (library erodem_plugins) and the `erodem` executable.
+#
+# Building against Debian's LIGGGHTS 3.8 headers (details: research/liggghts_hooks.md section 2):
+# - the style_{surface,normal,tangential,cohesion,rolling}_model.h headers are not installed;
+#   they are generated below from the installed model headers into the build tree;
+# - no SUPERQUADRIC_ACTIVE_FLAG / NONSPHERICAL_ACTIVE_FLAG / LIGGGHTS_DEBUG: they change class
+#   layouts, and Debian's library was built without them (checked below);
+# - LAMMPS_VTK only on sources that include dump_*vtk / dump_mesh headers (ERODEM_VTK_SOURCES).
+
+# --- generated contact-model style headers --------------------------------------------------------
+set(ERODEM_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(ERODEM_MODEL_STYLE_HEADERS)
+foreach(kind surface normal tangential cohesion rolling)
+  list(APPEND ERODEM_MODEL_STYLE_HEADERS ${ERODEM_GENERATED_DIR}/style_${kind}_model.h)
+endforeach()
+add_custom_command(
+  OUTPUT ${ERODEM_MODEL_STYLE_HEADERS}
+  COMMAND ${CMAKE_COMMAND} -DLIGGGHTS_INCLUDE_DIR=${LIGGGHTS_INCLUDE_DIR}
+          -DOUTPUT_DIR=${ERODEM_GENERATED_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/generate_model_styles.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/generate_model_styles.cmake
+  COMMENT "Generating LIGGGHTS contact-model style headers from ${LIGGGHTS_INCLUDE_DIR}"
+  VERBATIM)
+add_custom_target(erodem_model_styles DEPENDS ${ERODEM_MODEL_STYLE_HEADERS})
+
+# --- plugin library --------------------------------------------------------------------------------
+# Every style is a <kind>_<name>.{h,cpp} pair in this directory; adding one needs no edit here.
+file(GLOB ERODEM_STYLE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/fix_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/compute_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/pair_*.cpp)
+# Sources that include LIGGGHTS' VTK dump headers (none yet) go here, they need -DLAMMPS_VTK.
+set(ERODEM_VTK_SOURCES)
+
+add_library(erodem_plugins STATIC
+  style_registry.cpp
+  erodem_styles.cpp
+  ${ERODEM_STYLE_SOURCES})
+add_dependencies(erodem_plugins erodem_model_styles)
+target_include_directories(erodem_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(erodem_plugins SYSTEM PUBLIC ${ERODEM_GENERATED_DIR} ${LIGGGHTS_INCLUDE_DIR})
+target_link_libraries(erodem_plugins PUBLIC ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
+# Styles that use the frozen field and the physics correlations (coupling/).
+foreach(dep erodem_field erodem_physics)
+  if(TARGET ${dep})
+    target_link_libraries(erodem_plugins PUBLIC ${dep})
+  endif()
+endforeach()
+target_compile_options(erodem_plugins PRIVATE -Wall -Wextra)
+if(ERODEM_VTK_SOURCES)
+  set_source_files_properties(${ERODEM_VTK_SOURCES} PROPERTIES COMPILE_DEFINITIONS LAMMPS_VTK)
+endif()
+# Guard against ABI-changing defines leaking in from the environment or a parent scope.
+foreach(flag SUPERQUADRIC_ACTIVE_FLAG NONSPHERICAL_ACTIVE_FLAG LIGGGHTS_DEBUG)
+  if("${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${CMAKE_BUILD_TYPE}}" MATCHES "${flag}")
+    message(FATAL_ERROR "erodem: -D${flag} changes LIGGGHTS class layouts; Debian's library has none")
+  endif()
+endforeach()
+
+# --- the executable --------------------------------------------------------------------------------
+add_executable(erodem erodem_main.cpp)
+target_link_libraries(erodem PRIVATE erodem_plugins)
+target_compile_options(erodem PRIVATE -Wall -Wextra)

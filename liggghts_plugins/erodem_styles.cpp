@@ -1,0 +1,14 @@
+// THE table of erodem's plugin styles: one line per style. Adding a style = its
+// <kind>_<name>.{h,cpp} pair in this directory (picked up by CMake) + its #include and one table
+// line here. The summary is what `erodem -h` lists; each style has a doc page in docs/.
+#include "style_registry.h"
+
+namespace erodem::plugins {
+
+const std::vector<StyleEntry>& plugin_styles() {
+  static const std::vector<StyleEntry> table = {
+  };
+  return table;
+}
+
+}  // namespace erodem::plugins

@@ -1,0 +1,138 @@
+#!/usr/bin/python3
+"""Checks of the `erodem` executable against Debian's stock `liggghts` (run by ctest).
+
+  stock   erodem and liggghts run in.spheres_box (a stock LIGGGHTS input); the thermo tables must be
+          identical number for number (same library, same code path: any difference means erodem
+          changed LIGGGHTS' behaviour).
+  mpi     `mpirun -np 2 erodem` on the same input: a 2-rank grid with atoms on both ranks, and thermo
+          equal to the 1-rank liggghts run within 1e-12 relative (summation-order round-off only).
+  help    `erodem -h` prints liggghts' own help text unchanged, then every style of the registry table
+          (liggghts_plugins/erodem_styles.cpp) with its kind.
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(os.path.dirname(HERE))
+INPUT = os.path.join(HERE, "in.spheres_box")
+REGISTRY = os.path.join(REPO, "liggghts_plugins", "erodem_styles.cpp")
+# scripts/env.sh: OpenMPI as root in containers without the single-copy mechanism.
+MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+           "OMPI_MCA_btl_vader_single_copy_mechanism": "none",
+           "OMPI_MCA_rmaps_base_oversubscribe": "1"}
+
+
+def run(cmd, cwd):
+    env = dict(os.environ, **MPI_ENV)
+    proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=120)
+    return proc
+
+
+def thermo_table(log_path):
+    """Rows of numbers of the thermo table(s) in a LIGGGHTS log (between 'Step' and 'Loop time')."""
+    rows, inside = [], False
+    with open(log_path) as f:
+        for line in f:
+            words = line.split()
+            if words[:1] == ["Step"]:
+                inside = True
+            elif line.startswith("Loop time"):
+                inside = False
+            elif inside and words:
+                rows.append([float(w) for w in words])
+    return rows
+
+
+def run_input(exe_cmd, workdir, name):
+    log = os.path.join(workdir, "log." + name)
+    proc = run(exe_cmd + ["-in", INPUT, "-log", log, "-screen", "none"], workdir)
+    if proc.returncode != 0:
+        sys.exit("FAIL: %s exited %d\n%s%s" % (" ".join(exe_cmd), proc.returncode, proc.stdout,
+                                              proc.stderr))
+    rows = thermo_table(log)
+    # The input prints thermo every 100 of 1000 steps: 11 rows of step, atoms, ke, rotational ke.
+    if len(rows) != 11 or [r[0] for r in rows] != [100.0 * i for i in range(11)]:
+        sys.exit("FAIL: %s: unexpected thermo table %s" % (name, rows))
+    return log, rows
+
+
+def check_stock(args):
+    with tempfile.TemporaryDirectory() as tmp:
+        _, stock = run_input([args.liggghts], tmp, "liggghts")
+        _, ours = run_input([args.erodem], tmp, "erodem")
+    # The run must do something for the comparison to mean anything: spheres collide, so the
+    # kinetic energy does not just follow free fall; it must change by more than 10 %.
+    ke = [r[2] for r in stock]
+    if max(ke) < 1.1 * min(ke):
+        sys.exit("FAIL: stock run shows no dynamics: ke %s" % ke)
+    if stock != ours:
+        sys.exit("FAIL: thermo differs\nliggghts: %s\nerodem:   %s" % (stock, ours))
+    print("OK: %d thermo rows identical (ke %.6e -> %.6e J)" % (len(ours), ke[0], ke[-1]))
+
+
+def check_mpi(args):
+    with tempfile.TemporaryDirectory() as tmp:
+        _, serial = run_input([args.liggghts], tmp, "serial")
+        log, par = run_input([args.mpirun, "-np", "2", args.erodem], tmp, "np2")
+        text = open(log).read()
+    if "2 by 1 by 1 MPI processor grid" not in text:
+        sys.exit("FAIL: expected a 2 by 1 by 1 processor grid in the 2-rank log")
+    # Both ranks own atoms at the end (histogram of Nlocal: one rank at each end, or both equal).
+    nlocal = re.search(r"Nlocal:\s+(\S+) ave (\S+) max (\S+) min", text)
+    if nlocal is None or float(nlocal.group(3)) < 1:
+        sys.exit("FAIL: one rank owns no atoms, the decomposition test is void: %s" %
+                 (nlocal.group(0) if nlocal else "no Nlocal line"))
+    worst = 0.0
+    for a, b in zip(serial, par):
+        for x, y in zip(a, b):
+            worst = max(worst, abs(x - y) / max(abs(x), 1e-300))
+    if len(serial) != len(par) or worst > 1e-12:
+        sys.exit("FAIL: 2-rank thermo differs from 1-rank by %.3e relative (limit 1e-12)" % worst)
+    print("OK: 2 ranks (%s) match 1 rank within %.2e relative" % (nlocal.group(0), worst))
+
+
+def registry_entries():
+    """(kind, name) of every table line in erodem_styles.cpp, e.g. fix_style<...>("cfd/frozen"."""
+    kinds = {"fix_style": "fix", "compute_style": "compute", "pair_style": "pair_style",
+             "command_style": "command"}
+    text = open(REGISTRY).read()
+    return [(kinds[m.group(1)], m.group(2))
+            for m in re.finditer(r"\b(fix_style|compute_style|pair_style|command_style)\s*<[^>]*>"
+                                 r"\s*\(\s*\"([^\"]+)\"", text)]
+
+
+def check_help(args):
+    with tempfile.TemporaryDirectory() as tmp:
+        stock = run([args.liggghts, "-h", "-log", "none"], tmp)
+        ours = run([args.erodem, "-h", "-log", "none"], tmp)
+    if ours.returncode != 0:
+        sys.exit("FAIL: erodem -h exited %d: %s" % (ours.returncode, ours.stderr))
+    if not ours.stdout.startswith(stock.stdout.rstrip("\n")):
+        sys.exit("FAIL: erodem -h does not start with liggghts' help text")
+    tail = ours.stdout[len(stock.stdout.rstrip("\n")):]
+    if "erodem plugin styles" not in tail:
+        sys.exit("FAIL: no plugin-style section after liggghts' help")
+    entries = registry_entries()
+    listed = re.findall(r"^(fix|compute|pair_style|command) (\S+)", tail, re.M)
+    if sorted(listed) != sorted(entries):
+        sys.exit("FAIL: help lists %s, registry table has %s" % (listed, entries))
+    print("OK: liggghts help unchanged, plugin styles listed: %s" % listed)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("check", choices=["stock", "mpi", "help"])
+    p.add_argument("--erodem", required=True)
+    p.add_argument("--liggghts", default="/usr/bin/liggghts")
+    p.add_argument("--mpirun", default="mpirun")
+    args = p.parse_args()
+    args.erodem = os.path.abspath(args.erodem)
+    {"stock": check_stock, "mpi": check_mpi, "help": check_help}[args.check](args)
+
+
+if __name__ == "__main__":
+    main()
