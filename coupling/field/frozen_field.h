@@ -1,0 +1,63 @@
+// The frozen gas field: a steady OpenFOAM solution loaded from field.h5, located and interpolated
+// at particle positions. No HDF5 or VTK in this header (the implementation hides them).
+//
+// Interpolation is piecewise linear on a tetrahedral decomposition of every cell (cell centre +
+// face triangles, as OpenFOAM's cellPoint), with the cell value at the centre and point values at
+// the mesh points, so it is continuous and exact for linear fields.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace erodem::field {
+
+// Any problem with a field file (missing, wrong schema, truncated, missing dataset). what() is one
+// line naming the file and the problem.
+class FieldError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+using Vec3 = std::array<double, 3>;
+
+// Gas state at a point. SI units: U [m/s], vorticity = curl U [1/s], k [m2/s2], epsilon [m2/s3].
+struct GasSample {
+  Vec3 U{0, 0, 0};
+  Vec3 vorticity{0, 0, 0};
+  double k = 0;
+  double epsilon = 0;
+};
+
+enum class Location { Inside, Outside };
+
+// Opaque per-caller location hint (e.g. one per particle): the tetrahedron found last time.
+// kNoHint starts a global search. Store it as a plain integer (LIGGGHTS per-atom property).
+using Hint = std::int64_t;
+constexpr Hint kNoHint = -1;
+
+class FrozenField {
+ public:
+  // Loads and validates field.h5; throws FieldError.
+  static std::unique_ptr<FrozenField> load(const std::string& path);
+  virtual ~FrozenField() = default;
+
+  // Locates x (walking from `hint`, falling back to a global search) and interpolates.
+  // Inside: `out` holds the interpolated gas state, `hint` is updated.
+  // Outside the gas mesh: `out` is the no-slip wall state (all zero) and `hint` is left unchanged,
+  // so a particle that pokes past the wall for a step keeps its hint.
+  // Const and free of shared mutable state: safe to call from several threads.
+  virtual Location sample(const Vec3& x, Hint& hint, GasSample& out) const = 0;
+
+  virtual double density() const = 0;    // rho [kg/m3]
+  virtual double viscosity() const = 0;  // dynamic viscosity mu [Pa s]
+  virtual bool has_vorticity() const = 0;
+  virtual Vec3 bounds_min() const = 0;   // axis-aligned bounding box of the gas mesh [m]
+  virtual Vec3 bounds_max() const = 0;
+  virtual std::int64_t n_cells() const = 0;
+  virtual std::string source() const = 0;  // provenance: file path, source case, time
+};
+
+}  // namespace erodem::field
