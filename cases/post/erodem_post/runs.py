@@ -1,0 +1,80 @@
+"""What a run given on a comparison command line is: a case directory, wear CSV files, or the
+outputs of erodem-post (wear_vs_angle.csv / summary.json). Shared by erodem-compare and
+erodem-total-wear.
+"""
+
+import json
+import os
+
+import numpy as np
+
+from . import binning
+from .errors import PostError
+from .geometry import BendGeometry
+from .post import CASE_BEND, case_wear_files, read_csv_table
+from .wearfile import read_run
+
+
+def _is_post_curve(path):
+    """True for a wear_vs_angle.csv written by erodem-post (its header has theta_mid_deg)."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            for line in f:
+                if not line.startswith("#") and line.strip():
+                    return "theta_mid_deg" in line.split(",")
+    except OSError as e:
+        raise PostError(f"{path}: cannot read ({e.strerror})") from None
+    return False
+
+
+def extrados_curve(paths, bend_json=None, bin_deg=binning.DEFAULT_BIN_DEG,
+                   band_deg=binning.DEFAULT_BAND_DEG, which="extrados"):
+    """Extrados (or whole-wall, which='wall') curve of one run.
+
+    Returns (edges_deg, rate_m_s, sem_m_s or None, n_windows, wall_density, bend_angle_deg).
+    """
+    if which not in ("extrados", "wall"):
+        raise PostError(f"curve '{which}' unknown; valid: extrados, wall")
+    if len(paths) == 1 and os.path.isfile(paths[0]) and _is_post_curve(paths[0]):
+        meta, cols = read_csv_table(paths[0])
+        edges = np.append(cols["theta_lo_deg"], cols["theta_hi_deg"][-1])
+        sem = cols.get(f"{which}_rate_sem_m_s")
+        nw = int(float(meta.get("sub_windows", "1")))
+        rho = float(meta.get("wall_density_kg_m3", "nan"))
+        return (edges, cols[f"{which}_rate_m_s"], sem if nw >= 2 else None, nw, rho,
+                float(meta.get("bend_angle_deg", edges[-1])))
+    if len(paths) == 1 and os.path.isdir(paths[0]):
+        wear_files = case_wear_files(paths[0])
+        bend_json = bend_json or os.path.join(paths[0], CASE_BEND)
+    else:
+        wear_files = paths
+        if not bend_json:
+            raise PostError(f"{paths[0]}: wear files need --bend BEND_JSON (or give a case "
+                            "directory or an erodem-post wear_vs_angle.csv)")
+    bend = BendGeometry.from_json(bend_json)
+    wear, subs = read_run(wear_files)
+    prof = binning.profile(wear, bend, subs, bin_deg=bin_deg, band_deg=band_deg)
+    c = prof.extrados if which == "extrados" else prof.wall
+    return c.edges, c.rate, c.rate_sem, c.n_windows, prof.wall_density, bend.angle_deg
+
+
+def total_rate(paths):
+    """Total wear rate of one run: (m3/s, sem m3/s or NaN, wall density, window s, n_windows)."""
+    if len(paths) == 1 and paths[0].endswith(".json") and os.path.isfile(paths[0]):
+        try:
+            with open(paths[0], encoding="utf-8") as f:
+                s = json.load(f)
+            nan = float("nan")
+            val = lambda k: nan if s.get(k) is None else float(s[k])
+            return (float(s["total_wear_rate_m3_s"]), val("total_wear_rate_sem_m3_s"),
+                    val("wall_density_kg_m3"), float(s["window_s"]), int(s["sub_windows"]))
+        except (OSError, ValueError, KeyError) as e:
+            raise PostError(f"{paths[0]}: not an erodem-post summary.json ({e})") from None
+    if len(paths) == 1 and os.path.isdir(paths[0]):
+        paths = case_wear_files(paths[0])
+    wear, subs = read_run(paths)
+    sem = float("nan")
+    if len(subs) >= 2:
+        r = [s.total_volume_rate for s in subs]
+        sem = float(np.std(r, ddof=1) / np.sqrt(len(r)))
+    return wear.total_volume_rate, sem, wear.wall_density, wear.duration, max(1, len(subs))

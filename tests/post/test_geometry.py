@@ -1,0 +1,185 @@
+"""Bend angle theta, circumferential angle phi and leg position of points with known answers.
+
+Expected values are hand-computed from the definitions in docs/post.md (theta = atan2((p-c).t0,
+(p-c).e0), phi = 0 at the extrados, +90 on the +n side, 180 at the intrados), not from the code.
+"""
+
+import math
+import os
+import sys
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(__file__))
+import fixtures as fx  # noqa: E402
+from erodem_post import PostError  # noqa: E402
+from erodem_post.geometry import BEND, INLET, OUTLET, BendGeometry  # noqa: E402
+
+R = 0.1     # bend radius, m
+A = 0.02    # pipe radius, m
+
+
+def ubend(angle=180.0):
+    return BendGeometry.from_dict(fx.default_bend(R=R, angle=angle, D=2 * A, L_in=0.5, L_out=0.5))
+
+
+class DefaultFrame(unittest.TestCase):
+    def check(self, bend, p, part, theta=None, phi=None, axial=None):
+        pt, th, ax, ph = bend.locate(np.array([p]))
+        self.assertEqual(pt[0], part, f"part of {p}")
+        if theta is not None:
+            self.assertAlmostEqual(th[0], theta, places=9, msg=f"theta of {p}")
+        if phi is not None:
+            # +-180 are the same line (intrados); compare on the circle.
+            self.assertAlmostEqual(math.cos(math.radians(ph[0] - phi)), 1.0, places=12,
+                                   msg=f"phi of {p}: {ph[0]} vs {phi}")
+        if axial is not None:
+            self.assertAlmostEqual(ax[0], axial, places=12, msg=f"leg position of {p}")
+
+    def test_bend_points(self):
+        b = ubend()
+        s45 = math.sqrt(0.5)
+        # theta = 90: axis at (R, R, 0); the extrados is +x (away from c = (0, R, 0)).
+        self.check(b, (R + A, R, 0.0), BEND, 90.0, 0.0)
+        self.check(b, (R - A, R, 0.0), BEND, 90.0, 180.0)
+        # theta = 45, top of the pipe (+z = +n): phi = +90; theta = 135 bottom: phi = -90.
+        self.check(b, (R * s45, R - R * s45, A), BEND, 45.0, 90.0)
+        self.check(b, (R * s45, R + R * s45, -A), BEND, 135.0, -90.0)
+        # p = (0.05, 0, 0): p - c = (0.05, -0.1, 0) -> theta = atan(0.05 / 0.1) = 26.5650512 deg,
+        # rho = 0.1118 > R so the point is on the extrados side in the bend plane: phi = 0.
+        self.check(b, (0.05, 0.0, 0.0), BEND, math.degrees(math.atan(0.5)), 0.0)
+        # theta = 180 (bend end of a U-bend): axis (0, 2R, 0), extrados +y.
+        self.check(b, (0.0, 2 * R + A, 0.0), BEND, 180.0, 0.0)
+        # The bend start plane x = 0 on the extrados belongs to the bend at theta = 0.
+        self.check(b, (0.0, -A, 0.0), BEND, 0.0, 0.0)
+
+    def test_legs_of_a_u_bend(self):
+        b = ubend()
+        # Inlet leg along +x ending at 0: extrados side is -y (e0), +z is phi = +90.
+        self.check(b, (-0.3, -A, 0.0), INLET, phi=0.0, axial=-0.3)
+        self.check(b, (-0.3, 0.0, A), INLET, phi=90.0, axial=-0.3)
+        self.check(b, (-0.3, A, 0.0), INLET, phi=180.0, axial=-0.3)
+        # Outlet leg: starts at (0, 2R, 0), runs along -x; extrados +y. It lies beside the
+        # inlet leg (both at x < 0): the nearer leg axis decides.
+        self.check(b, (-0.25, 2 * R + A, 0.0), OUTLET, phi=0.0, axial=0.25)
+        self.check(b, (-0.25, 2 * R - A, 0.0), OUTLET, phi=180.0, axial=0.25)
+        self.check(b, (-0.25, 2 * R, -A), OUTLET, phi=-90.0, axial=0.25)
+
+    def test_legs_of_a_90_degree_elbow(self):
+        b = ubend(angle=90.0)
+        # Outlet: starts at (R, R, 0) along +y, extrados +x. Its theta would be
+        # atan2(R + A, -(0.5)) = 159.1 deg > 90, so it is not bend.
+        self.check(b, (R + A, R + 0.5, 0.0), OUTLET, phi=0.0, axial=0.5)
+        self.check(b, (R, R + 0.2, A), OUTLET, phi=90.0, axial=0.2)
+        self.check(b, (-0.4, 0.0, -A), INLET, phi=-90.0, axial=-0.4)
+        # A bend point at theta = 60 deg, extrados: axis c + R (sin 60, -cos 60, 0).
+        th = math.radians(60.0)
+        e = np.array([math.sin(th), -math.cos(th), 0.0])
+        self.check(b, np.array([0.0, R, 0.0]) + (R + A) * e, BEND, 60.0, 0.0)
+
+
+class OtherFrames(unittest.TestCase):
+    def test_inlet_along_z_hand_computed(self):
+        # Inlet along +z ending at 0, centre (R, 0, 0): e0 = (-1, 0, 0), n = e0 x t0 = (0, 1, 0).
+        # theta = 90: axis c + R t0 = (R, 0, R), extrados direction t0 = +z.
+        b = BendGeometry.from_dict({"bend_radius": R, "bend_angle": 180.0,
+                                    "centre": [R, 0, 0], "start_point": [0, 0, 0],
+                                    "start_tangent": [0, 0, 1]})
+        np.testing.assert_allclose(b.n, [0, 1, 0], atol=1e-15)
+        part, th, ax, ph = b.locate(np.array([[R, 0.0, R + A],      # theta 90, extrados
+                                              [0.0, A, 0.0],        # theta 0, +n side
+                                              [-A, 0.0, -0.2],      # inlet leg, extrados
+                                              [2 * R + A, 0.0, -0.3]]))  # outlet (end (2R,0,0), e_end +x), extrados
+        np.testing.assert_array_equal(part, [BEND, BEND, INLET, OUTLET])
+        np.testing.assert_allclose(th[:2], [90.0, 0.0], atol=1e-9)
+        np.testing.assert_allclose(ph, [0.0, 90.0, 0.0, 0.0], atol=1e-9)
+        np.testing.assert_allclose(ax[2:], [-0.2, 0.3], atol=1e-12)
+
+    def test_rotated_and_shifted_bend_gives_the_same_coordinates(self):
+        base = fx.default_bend(R=R, angle=180.0, D=2 * A, L_in=0.5, L_out=0.5)
+        mesh = fx.wall_mesh(base, n_theta=12, n_phi=8, n_leg=3)
+        pts = mesh["vertices"].mean(axis=1)
+        Rm = fx.rotation([1.0, 2.0, -0.5], 73.0)
+        shift = np.array([1.5, -2.0, 0.7])
+        ref = BendGeometry.from_dict(base).locate(pts)
+        rot = BendGeometry.from_dict(fx.transformed_bend(base, Rm, shift)).locate(pts @ Rm.T + shift)
+        np.testing.assert_array_equal(ref[0], rot[0])
+        np.testing.assert_allclose(rot[1], ref[1], atol=1e-9)
+        np.testing.assert_allclose(rot[2], ref[2], atol=1e-12)
+        np.testing.assert_allclose(np.cos(np.radians(rot[3] - ref[3])), 1.0, atol=1e-12)
+
+    def test_cell_labels_of_the_fixture_mesh(self):
+        # Independent construction (fixtures.wall_mesh) vs computed coordinates: each triangle's
+        # centroid lies within its (theta, phi) cell, on the part it was built for.
+        base = fx.default_bend(R=R, angle=180.0, D=2 * A, L_in=0.5, L_out=0.5)
+        m = fx.wall_mesh(base, n_theta=36, n_phi=12, n_leg=4)
+        part, th, ax, ph = BendGeometry.from_dict(base).locate(m["vertices"].mean(axis=1))
+        names = np.array(["inlet", "bend", "outlet"])
+        np.testing.assert_array_equal(names[part], m["part"])
+        bend = m["part"] == "bend"
+        self.assertLess(np.max(np.abs(th[bend] - m["coord"][bend])), 2.5)      # cells 5 deg
+        dphi = (ph - m["phi_deg"] + 180.0) % 360.0 - 180.0
+        self.assertLess(np.max(np.abs(dphi)), 15.0)                           # cells 30 deg
+
+    def test_agrees_with_erodem_case_bend_json(self):
+        casegen = os.environ.get("ERODEM_CASEGEN_DIR")
+        if not casegen or not os.path.isdir(casegen):
+            self.skipTest("ERODEM_CASEGEN_DIR not set (the ctest registration sets it)")
+        sys.path.insert(0, casegen)
+        try:
+            from erodem_case.geometry import Bend
+        except ImportError as e:
+            self.skipTest(f"erodem_case not importable: {e}")
+        cg = Bend(diameter=0.041, radius=0.041 * 3.25, angle_deg=180.0, inlet_length=0.82,
+                  outlet_length=0.82, gravity=(0.0, 0.0, -9.81))
+        b = BendGeometry.from_dict(cg.description(), source="erodem-case description")
+        self.assertAlmostEqual(b.radius, 0.041 * 3.25)
+        self.assertAlmostEqual(b.diameter, 0.041)
+        self.assertAlmostEqual(b.inlet_length, 0.82)
+        pts = np.random.default_rng(3).uniform(-0.3, 0.3, size=(200, 3)) + [0.0, 0.13, 0.0]
+        part, th, _, _ = b.locate(pts)
+        ref = cg.bend_angle_deg(pts)
+        np.testing.assert_allclose(th, ref % 360.0, atol=1e-9)
+
+
+class BadBendJson(unittest.TestCase):
+    def test_missing_radius_names_the_key(self):
+        with self.assertRaisesRegex(PostError, "bend_radius"):
+            BendGeometry.from_dict({"bend_angle": 90.0})
+
+    def test_missing_angle_names_the_key(self):
+        with self.assertRaisesRegex(PostError, "bend_angle"):
+            BendGeometry.from_dict({"bend_radius": 0.1})
+
+    def test_non_positive_angle(self):
+        with self.assertRaisesRegex(PostError, "bend angle.*positive"):
+            BendGeometry.from_dict({"bend_radius": 0.1, "bend_angle": -90.0})
+
+    def test_tangent_not_perpendicular(self):
+        with self.assertRaisesRegex(PostError, "not perpendicular"):
+            BendGeometry.from_dict({"bend_radius": 0.1, "bend_angle": 90.0,
+                                    "centre": [0, 0.1, 0], "start_tangent": [1, 1, 0]})
+
+    def test_centre_off_radius(self):
+        with self.assertRaisesRegex(PostError, "differs from the bend radius"):
+            BendGeometry.from_dict({"bend_radius": 0.1, "bend_angle": 90.0, "centre": [0, 0.2, 0]})
+
+    def test_bad_vector(self):
+        with self.assertRaisesRegex(PostError, "centre.*3-vector"):
+            BendGeometry.from_dict({"bend_radius": 0.1, "bend_angle": 90.0, "centre": [0, 1]})
+
+    def test_unreadable_and_invalid_json(self):
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            with self.assertRaisesRegex(PostError, "cannot read bend description"):
+                BendGeometry.from_json(os.path.join(d, "nope.json"))
+            p = os.path.join(d, "bad.json")
+            with open(p, "w") as f:
+                f.write("{not json")
+            with self.assertRaisesRegex(PostError, "not valid JSON"):
+                BendGeometry.from_json(p)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,172 @@
+"""Parsing of the `fix wear/siem` CSV (format in docs/post.md) and joining of several files."""
+
+import os
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(__file__))
+import fixtures as fx  # noqa: E402
+from erodem_post import PostError  # noqa: E402
+from erodem_post.wearfile import assemble, read_wear_csv  # noqa: E402
+
+HEADER = fx.HEADER
+
+
+def two_triangles():
+    c = np.array([[0.0, -0.02, 0.01], [0.01, -0.02, 0.0]])
+    n = np.array([[0.0, 1.0, 0.0], [0.0, 1.0, 0.0]])
+    return c, n, np.array([2e-6, 3e-6]), np.array([1e-15, 0.0])
+
+
+class Parse(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.d = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.d, name)
+
+    def write(self, name, text):
+        with open(self.path(name), "w") as f:
+            f.write(text)
+        return self.path(name)
+
+    def test_good_file(self):
+        c, n, a, w = two_triangles()
+        fx.write_wear_csv(self.path("w.csv"), c, n, a, w, t0=1.0, t1=3.5, rho=2700.0, mesh="bend")
+        r = read_wear_csv(self.path("w.csv"))
+        self.assertEqual(len(r), 2)
+        self.assertEqual(r.window_start, 1.0)
+        self.assertEqual(r.window_end, 3.5)
+        self.assertEqual(r.duration, 2.5)
+        self.assertEqual(r.wall_density, 2700.0)
+        self.assertEqual(r.mesh[0], "bend")
+        np.testing.assert_array_equal(r.tri, [0, 1])
+        np.testing.assert_allclose(r.centroid, c)
+        np.testing.assert_allclose(r.area, a)
+        np.testing.assert_allclose(r.W, w)
+        np.testing.assert_array_equal(r.impacts, [1, 0])
+        self.assertAlmostEqual(r.total_volume_rate, 1e-15 / 2.5, delta=1e-30)
+        self.assertEqual(r.meta["flow_pressure_Pa"], "1000000000.0")
+
+    def test_missing_column_is_named(self):
+        c, n, a, w = two_triangles()
+        cols = [x for x in HEADER.split(",") if x != "W_m3"]
+        fx.write_wear_csv(self.path("w.csv"), c, n, a, w, columns=cols)
+        with self.assertRaises(PostError) as e:
+            read_wear_csv(self.path("w.csv"))
+        msg = str(e.exception)
+        self.assertIn("W_m3", msg)
+        self.assertIn("w.csv", msg)
+        self.assertEqual(len(msg.splitlines()), 1)
+
+    def test_missing_window_is_named(self):
+        p = self.write("w.csv", "# window_end_s = 2\n" + HEADER + "\n" + ",".join(["1"] * 13) + "\n")
+        with self.assertRaisesRegex(PostError, "window_start_s"):
+            read_wear_csv(p)
+
+    def test_empty_window(self):
+        p = self.write("w.csv", "# window_start_s = 2\n# window_end_s = 2\n" + HEADER + "\n"
+                       + ",".join(["1"] * 13) + "\n")
+        with self.assertRaisesRegex(PostError, "window_end_s = 2.0 must be greater"):
+            read_wear_csv(p)
+
+    def test_bad_number_names_line_and_column(self):
+        row = ["0", "0", "0", "0", "0", "1", "0", "abc", "0", "0", "0", "0", "0"]
+        p = self.write("w.csv", "# window_start_s = 0\n# window_end_s = 1\n" + HEADER + "\n"
+                       + ",".join(row) + "\n")
+        with self.assertRaisesRegex(PostError, r"w\.csv:4: area_m2 = 'abc' is not a number"):
+            read_wear_csv(p)
+
+    def test_wrong_field_count(self):
+        p = self.write("w.csv", "# window_start_s = 0\n# window_end_s = 1\n" + HEADER + "\n1,2,3\n")
+        with self.assertRaisesRegex(PostError, "3 fields, the header has 13"):
+            read_wear_csv(p)
+
+    def test_non_positive_area_and_negative_volume(self):
+        c, n, a, w = two_triangles()
+        fx.write_wear_csv(self.path("a.csv"), c, n, np.array([1e-6, 0.0]), w)
+        with self.assertRaisesRegex(PostError, "area_m2 = 0.0 must be positive"):
+            read_wear_csv(self.path("a.csv"))
+        fx.write_wear_csv(self.path("w.csv"), c, n, a, np.array([1e-15, -1e-16]))
+        with self.assertRaisesRegex(PostError, "W_m3 = -1e-16 must not be negative"):
+            read_wear_csv(self.path("w.csv"))
+
+    def test_no_header_no_rows_no_file(self):
+        p = self.write("h.csv", "# window_start_s = 0\n")
+        with self.assertRaisesRegex(PostError, "no header row"):
+            read_wear_csv(p)
+        p = self.write("r.csv", "# window_start_s = 0\n# window_end_s = 1\n" + HEADER + "\n")
+        with self.assertRaisesRegex(PostError, "no triangle rows"):
+            read_wear_csv(p)
+        with self.assertRaisesRegex(PostError, "cannot read wear file"):
+            read_wear_csv(self.path("missing.csv"))
+
+    def test_nan_rates_allowed_without_density(self):
+        row = "0,0,0,0,0,1,0,1e-6,4e-6,1e-15,1,nan,nan"
+        p = self.write("w.csv", "# window_start_s = 0\n# window_end_s = 1\n"
+                       "# wall_density_kg_m3 = nan\n" + HEADER + "\n" + row + "\n")
+        r = read_wear_csv(p)
+        self.assertTrue(np.isnan(r.wall_density))
+        self.assertEqual(r.W[0], 1e-15)
+
+
+class Assemble(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.d = self.tmp.name
+        self.c, self.n, self.a, _ = two_triangles()
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def wear(self, name, W, t0, t1, mesh="bend"):
+        p = os.path.join(self.d, name)
+        fx.write_wear_csv(p, self.c, self.n, self.a, np.asarray(W, float), t0=t0, t1=t1, mesh=mesh)
+        return read_wear_csv(p)
+
+    def test_disjoint_sub_windows_sum(self):
+        total, subs = assemble([self.wear("b.csv", [3e-15, 1e-15], 2, 3),
+                                self.wear("a.csv", [1e-15, 0.0], 1, 2)])
+        self.assertEqual(len(subs), 2)
+        self.assertEqual(subs[0].window_start, 1)   # sorted by time
+        np.testing.assert_allclose(total.W, [4e-15, 1e-15])
+        self.assertEqual(total.duration, 2)
+        self.assertAlmostEqual(total.total_volume_rate, 5e-15 / 2, delta=1e-30)
+
+    def test_cumulative_files_are_differenced(self):
+        total, subs = assemble([self.wear("a.csv", [1e-15, 0.0], 1, 2),
+                                self.wear("b.csv", [4e-15, 1e-15], 1, 3)])
+        np.testing.assert_allclose(total.W, [4e-15, 1e-15])
+        self.assertEqual(total.duration, 2)
+        np.testing.assert_allclose(subs[1].W, [3e-15, 1e-15])
+        self.assertEqual((subs[1].window_start, subs[1].window_end), (2, 3))
+
+    def test_meshes_of_one_window_are_concatenated(self):
+        total, subs = assemble([self.wear("a.csv", [1e-15, 0.0], 1, 2, mesh="bend"),
+                                self.wear("b.csv", [2e-15, 0.0], 1, 2, mesh="inlet")])
+        self.assertEqual(subs, [])
+        self.assertEqual(len(total), 4)
+        self.assertAlmostEqual(total.total_volume_rate, 3e-15, delta=1e-30)
+
+    def test_overlapping_windows_rejected(self):
+        with self.assertRaisesRegex(PostError, "overlap"):
+            assemble([self.wear("a.csv", [1e-15, 0.0], 1, 3), self.wear("b.csv", [1e-15, 0], 2, 4)])
+
+    def test_duplicate_mesh_rejected(self):
+        with self.assertRaisesRegex(PostError, "mesh 'bend' appears twice"):
+            assemble([self.wear("a.csv", [1e-15, 0.0], 1, 2), self.wear("b.csv", [1e-15, 0], 1, 2)])
+
+    def test_shrinking_cumulative_rejected(self):
+        with self.assertRaisesRegex(PostError, "W decreases"):
+            assemble([self.wear("a.csv", [2e-15, 0.0], 1, 2), self.wear("b.csv", [1e-15, 0], 1, 3)])
+
+
+if __name__ == "__main__":
+    unittest.main()
