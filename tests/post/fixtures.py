@@ -92,7 +92,8 @@ def wall_mesh(bend, n_theta=60, n_phi=36, n_leg=10):
              np.linspace(0.0, bend["outlet_length"], n_leg + 1), "outlet")
     v = np.array(tris)
     return {"vertices": v, "part": np.array([lb[0] for lb in labels]),
-            "coord": np.array([lb[1] for lb in labels]), "phi_deg": np.array([lb[2] for lb in labels])}
+            "coord": np.array([lb[1] for lb in labels]),
+            "phi_deg": np.array([lb[2] for lb in labels])}
 
 
 def triangle_props(v):

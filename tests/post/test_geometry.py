@@ -90,7 +90,8 @@ class OtherFrames(unittest.TestCase):
         part, th, ax, ph = b.locate(np.array([[R, 0.0, R + A],      # theta 90, extrados
                                               [0.0, A, 0.0],        # theta 0, +n side
                                               [-A, 0.0, -0.2],      # inlet leg, extrados
-                                              [2 * R + A, 0.0, -0.3]]))  # outlet (end (2R,0,0), e_end +x), extrados
+                                              # outlet: end (2R, 0, 0), e_end = +x: extrados
+                                              [2 * R + A, 0.0, -0.3]]))
         np.testing.assert_array_equal(part, [BEND, BEND, INLET, OUTLET])
         np.testing.assert_allclose(th[:2], [90.0, 0.0], atol=1e-9)
         np.testing.assert_allclose(ph, [0.0, 90.0, 0.0, 0.0], atol=1e-9)
@@ -103,7 +104,8 @@ class OtherFrames(unittest.TestCase):
         Rm = fx.rotation([1.0, 2.0, -0.5], 73.0)
         shift = np.array([1.5, -2.0, 0.7])
         ref = BendGeometry.from_dict(base).locate(pts)
-        rot = BendGeometry.from_dict(fx.transformed_bend(base, Rm, shift)).locate(pts @ Rm.T + shift)
+        moved = BendGeometry.from_dict(fx.transformed_bend(base, Rm, shift))
+        rot = moved.locate(pts @ Rm.T + shift)
         np.testing.assert_array_equal(ref[0], rot[0])
         np.testing.assert_allclose(rot[1], ref[1], atol=1e-9)
         np.testing.assert_allclose(rot[2], ref[2], atol=1e-12)

@@ -67,7 +67,8 @@ class Parse(unittest.TestCase):
         self.assertEqual(len(msg.splitlines()), 1)
 
     def test_missing_window_is_named(self):
-        p = self.write("w.csv", "# window_end_s = 2\n" + HEADER + "\n" + ",".join(["1"] * 13) + "\n")
+        p = self.write("w.csv", "# window_end_s = 2\n" + HEADER + "\n" + ",".join(["1"] * 13)
+                       + "\n")
         with self.assertRaisesRegex(PostError, "window_start_s"):
             read_wear_csv(p)
 
@@ -115,6 +116,38 @@ class Parse(unittest.TestCase):
         r = read_wear_csv(p)
         self.assertTrue(np.isnan(r.wall_density))
         self.assertEqual(r.W[0], 1e-15)
+
+
+    def test_the_fix_writers_layout(self):
+        # The comment block exactly as liggghts_plugins/fix_wear_siem.cpp write_mesh_file()
+        # writes it (incl. a '# units:' line with '=' signs and 'nan' wall density).
+        text = ("# erodem wear/siem: shear impact energy wear (MODEL.md eqs. 27-28)\n"
+                "# mesh = bendwall\n# window_start_s = 0.5\n# window_end_s = 1.5\n"
+                "# flow_pressure_Pa = 1e+09\n# k = 4\n# wall_density_kg_m3 = nan\n"
+                "# time = 1.5\n# step = 150000\n"
+                "# units: tri = global triangle id (STL order); c = centroid [m]; n = unit normal; "
+                "W = E_shear/(k p) [m3]; rate = W/(area (window_end - window_start)) [m/s]; "
+                "mass_rate = wall_density * rate [kg/(m2 s)]\n" + HEADER + "\n"
+                "0,0.1,0.2,0.3,0,0,1,2e-06,8e-06,2e-15,3,1e-09,nan\n"
+                "1,0.1,0.2,0.4,0,0,1,2e-06,0,0,0,0,nan\n")
+        r = read_wear_csv(self.write("w.csv", text))
+        self.assertEqual(r.mesh[0], "bendwall")
+        self.assertEqual(r.duration, 1.0)
+        self.assertTrue(np.isnan(r.wall_density))
+        np.testing.assert_array_equal(r.impacts, [3, 0])
+        np.testing.assert_allclose(r.centroid[1], [0.1, 0.2, 0.4])
+        self.assertAlmostEqual(r.total_volume_rate, 2e-15, delta=1e-30)
+
+    def test_empty_window_skipped_only_when_asked(self):
+        from erodem_post.wearfile import read_run
+        c, n, a, w = two_triangles()
+        fx.write_wear_csv(self.path("w0.csv"), c, n, a, 0 * w, t0=1.0, t1=1.0)
+        fx.write_wear_csv(self.path("w1.csv"), c, n, a, w, t0=1.0, t1=2.0)
+        paths = [self.path("w0.csv"), self.path("w1.csv")]
+        with self.assertRaisesRegex(PostError, "must be greater"):
+            read_run(paths)
+        total, subs = read_run(paths, skip_empty_windows=True)
+        self.assertEqual((total.duration, subs), (1.0, []))
 
 
 class Assemble(unittest.TestCase):

@@ -36,7 +36,8 @@ def compare(runs, out_dir, name="compare_extrados", bend_json=None,
                         f"({prefixes})")
     curves, edges0, angle0 = [], None, None
     for label, paths in runs:
-        edges, rate, sem, nw, rho, angle = extrados_curve(paths, bend_json, bin_deg, band_deg, which)
+        edges, rate, sem, nw, rho, angle = extrados_curve(paths, bend_json, bin_deg, band_deg,
+                                                          which)
         if edges0 is None:
             edges0, angle0 = edges, angle
         elif len(edges) != len(edges0) or np.max(np.abs(edges - edges0)) > 1e-9:

@@ -4,8 +4,8 @@ The bend is an arc of the pipe axis of radius R about the centre c, in the plane
 starting at the point s with unit tangent t0 and turning by the bend angle Theta (right-handed about
 n). With e0 = (s - c)/R (the radial direction at the bend start, so n = e0 x t0), a point p with
 p - c = a e0 + b t0 + g n has
-    theta = atan2(b, a) mapped to [0, 360) deg            (bend angle; in the bend if theta <= Theta)
-    phi   = atan2(g, rho - R), rho = sqrt(a^2 + b^2)       (circumferential angle, deg, in (-180, 180])
+    theta = atan2(b, a) mapped to [0, 360) deg    (bend angle; in the bend if theta <= Theta)
+    phi   = atan2(g, rho - R), rho = sqrt(a^2 + b^2)  (circumferential angle, deg, (-180, 180])
 phi = 0 is the extrados (the wall farthest from c in the bend plane), +-180 the intrados, phi > 0
 on the +n side. Straight legs: the inlet leg is the ray s + u t0 (u <= 0), the outlet leg the ray
 s_end + u t_end (u >= 0) with s_end, t_end the axis point and tangent at theta = Theta; a point not
@@ -110,9 +110,10 @@ class BendGeometry:
             raise PostError(f"{source}: |start - centre| = {np.linalg.norm(e0):.6g} m differs from "
                             f"the bend radius {self.radius:.6g} m")
         self.e0 = e0 / np.linalg.norm(e0)
-        for a, b, what in ((self.e0, self.t0, "start tangent is not perpendicular to start - centre"),
-                           (self.n, self.t0, "plane normal is not perpendicular to the start tangent"),
-                           (self.n, self.e0, "plane normal is not perpendicular to start - centre")):
+        checks = ((self.e0, self.t0, "start tangent is not perpendicular to start - centre"),
+                  (self.n, self.t0, "plane normal is not perpendicular to the start tangent"),
+                  (self.n, self.e0, "plane normal is not perpendicular to start - centre"))
+        for a, b, what in checks:
             if abs(float(a @ b)) > _ORTHO_TOL:
                 raise PostError(f"{source}: {what} (dot = {float(a @ b):.3g})")
         if float(np.cross(self.e0, self.t0) @ self.n) < 0:
@@ -134,8 +135,9 @@ class BendGeometry:
         normal = _find(d, "normal", source, required=False)
         # Defaults are the fixed frame of docs/case_geometry.md; any vector given overrides them.
         start = np.zeros(3) if start is None else _vector(start, _KEYS["start"][0], source)
-        tangent = (np.array([1.0, 0.0, 0.0]) if tangent is None
-                   else _unit(_vector(tangent, _KEYS["tangent"][0], source), "start tangent", source))
+        if tangent is None:
+            tangent = np.array([1.0, 0.0, 0.0])
+        tangent = _unit(_vector(tangent, _KEYS["tangent"][0], source), "start tangent", source)
         if centre is None and normal is None:
             normal = np.array([0.0, 0.0, 1.0])
         if centre is None:

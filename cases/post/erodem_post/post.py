@@ -139,8 +139,9 @@ def write_outputs(prof, found, bend, wear, out_dir, title=""):
                [p.value * rho for p in found], [p.smoothed for p in found],
                [p.prominence for p in found]], meta)
 
-    plotting.plot_wear_curve(prof, found, bend.angle_deg, os.path.join(out_dir, "wear_vs_angle.png"), title)
-    plotting.plot_along_pipe(prof, bend.angle_deg, os.path.join(out_dir, "wear_along_pipe.png"), title)
+    png = lambda name: os.path.join(out_dir, name)
+    plotting.plot_wear_curve(prof, found, bend.angle_deg, png("wear_vs_angle.png"), title)
+    plotting.plot_along_pipe(prof, bend.angle_deg, png("wear_along_pipe.png"), title)
     plotting.plot_wall_map(prof, os.path.join(out_dir, "wall_map.png"), title)
 
     jnum = lambda v: None if v is None or (isinstance(v, float) and math.isnan(v)) else v
@@ -175,9 +176,10 @@ def case_wear_files(case_dir):
     return files
 
 
-def post_files(wear_files, bend_json, out_dir, bin_deg=binning.DEFAULT_BIN_DEG,
-               band_deg=binning.DEFAULT_BAND_DEG, phi_bin_deg=binning.DEFAULT_PHI_BIN_DEG,
-               leg_bin_m=None, n_peaks=peakmod.DEFAULT_N_PEAKS,
+def post_files(wear_files, bend_json, out_dir, skip_empty_windows=False,
+               bin_deg=binning.DEFAULT_BIN_DEG, band_deg=binning.DEFAULT_BAND_DEG,
+               phi_bin_deg=binning.DEFAULT_PHI_BIN_DEG, leg_bin_m=None,
+               n_peaks=peakmod.DEFAULT_N_PEAKS,
                peak_separation_deg=peakmod.DEFAULT_MIN_SEPARATION_DEG,
                peak_prominence=peakmod.DEFAULT_MIN_PROMINENCE, title=""):
     """Post-process given wear files on a given bend; returns the summary dict."""
@@ -188,7 +190,7 @@ def post_files(wear_files, bend_json, out_dir, bin_deg=binning.DEFAULT_BIN_DEG,
     if not 0 <= peak_prominence < 1:
         raise PostError(f"peak prominence = {peak_prominence} must be a fraction in [0, 1)")
     bend = BendGeometry.from_json(bend_json)
-    wear, subs = read_run(wear_files)
+    wear, subs = read_run(wear_files, skip_empty_windows)
     prof = binning.profile(wear, bend, subs, bin_deg=bin_deg, band_deg=band_deg,
                            phi_bin_deg=phi_bin_deg, leg_bin_m=leg_bin_m)
     found = peakmod.find_peaks(prof.extrados.mid, prof.extrados.rate, n=n_peaks,
@@ -203,7 +205,8 @@ def post_case(case_dir, wear_files=None, bend_json=None, out_dir=None, **options
         raise PostError(f"{case_dir}: not a case directory")
     return post_files(wear_files or case_wear_files(case_dir),
                       bend_json or os.path.join(case_dir, CASE_BEND),
-                      out_dir or os.path.join(case_dir, CASE_POST), **options)
+                      out_dir or os.path.join(case_dir, CASE_POST),
+                      skip_empty_windows=not wear_files, **options)
 
 
 def add_binning_options(p):

@@ -43,7 +43,8 @@ def extrados_curve(paths, bend_json=None, bin_deg=binning.DEFAULT_BIN_DEG,
         rho = float(meta.get("wall_density_kg_m3", "nan"))
         return (edges, cols[f"{which}_rate_m_s"], sem if nw >= 2 else None, nw, rho,
                 float(meta.get("bend_angle_deg", edges[-1])))
-    if len(paths) == 1 and os.path.isdir(paths[0]):
+    case = len(paths) == 1 and os.path.isdir(paths[0])
+    if case:
         wear_files = case_wear_files(paths[0])
         bend_json = bend_json or os.path.join(paths[0], CASE_BEND)
     else:
@@ -52,7 +53,7 @@ def extrados_curve(paths, bend_json=None, bin_deg=binning.DEFAULT_BIN_DEG,
             raise PostError(f"{paths[0]}: wear files need --bend BEND_JSON (or give a case "
                             "directory or an erodem-post wear_vs_angle.csv)")
     bend = BendGeometry.from_json(bend_json)
-    wear, subs = read_run(wear_files)
+    wear, subs = read_run(wear_files, skip_empty_windows=case)
     prof = binning.profile(wear, bend, subs, bin_deg=bin_deg, band_deg=band_deg)
     c = prof.extrados if which == "extrados" else prof.wall
     return c.edges, c.rate, c.rate_sem, c.n_windows, prof.wall_density, bend.angle_deg
@@ -70,9 +71,8 @@ def total_rate(paths):
                     val("wall_density_kg_m3"), float(s["window_s"]), int(s["sub_windows"]))
         except (OSError, ValueError, KeyError) as e:
             raise PostError(f"{paths[0]}: not an erodem-post summary.json ({e})") from None
-    if len(paths) == 1 and os.path.isdir(paths[0]):
-        paths = case_wear_files(paths[0])
-    wear, subs = read_run(paths)
+    case = len(paths) == 1 and os.path.isdir(paths[0])
+    wear, subs = read_run(case_wear_files(paths[0]) if case else paths, skip_empty_windows=case)
     sem = float("nan")
     if len(subs) >= 2:
         r = [s.total_volume_rate for s in subs]

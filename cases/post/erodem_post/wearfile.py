@@ -14,6 +14,7 @@ sub-windows). Sub-windows feed the batch-means uncertainty of the binned curves.
 
 import csv
 import math
+import sys
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -29,6 +30,10 @@ OPTIONAL = ("impacts", "E_shear_J")
 MESH_KEYS = ("mesh", "mesh_id", "meshid", "mesh_ids")
 # Window ends that differ by less than this (s) are the same instant.
 _TIME_TOL_S = 1e-9
+
+
+class EmptyWindow(PostError):
+    """A wear file whose window has not begun (written at or before window_start_s)."""
 
 
 @dataclass
@@ -105,9 +110,9 @@ def read_wear_csv(path):
     t0 = _float(meta["window_start_s"], "window_start_s", path)
     t1 = _float(meta["window_end_s"], "window_end_s", path)
     if not t1 > t0:
-        raise PostError(f"{path}: window_end_s = {t1} must be greater than window_start_s = {t0}")
+        raise EmptyWindow(f"{path}: window_end_s = {t1} must be greater than window_start_s = {t0}")
     rho = math.nan
-    if "wall_density_kg_m3" in meta and meta["wall_density_kg_m3"].lower() not in ("", "nan", "none"):
+    if meta.get("wall_density_kg_m3", "nan").lower() not in ("", "nan", "none"):
         rho = _float(meta["wall_density_kg_m3"], "wall_density_kg_m3", path)
         if rho <= 0:
             raise PostError(f"{path}: wall_density_kg_m3 = {rho} must be positive")
@@ -214,6 +219,21 @@ def assemble(wears):
     return total, sets
 
 
-def read_run(paths):
-    """Read and assemble the wear files of one run."""
-    return assemble([read_wear_csv(p) for p in paths])
+def read_run(paths, skip_empty_windows=False):
+    """Read and assemble the wear files of one run.
+
+    With skip_empty_windows (a case directory's dem/wear_*.csv, where the fix may have dumped
+    before its accumulation window began), files with window_end_s <= window_start_s are left
+    out with a note on stderr; given explicitly, such a file is an error.
+    """
+    wears = []
+    for p in paths:
+        try:
+            wears.append(read_wear_csv(p))
+        except EmptyWindow as e:
+            if not skip_empty_windows:
+                raise
+            print(f"erodem_post: note: skipped {e}", file=sys.stderr)
+    if not wears:
+        raise PostError(f"{paths[0]}...: no wear file with a non-empty accumulation window")
+    return assemble(wears)
