@@ -3,10 +3,14 @@
 // line here. The summary is what `erodem -h` lists; each style has a doc page in docs/.
 #include "style_registry.h"
 
+#include "fix_cfd_frozen.h"
+
 namespace erodem::plugins {
 
 const std::vector<StyleEntry>& plugin_styles() {
   static const std::vector<StyleEntry> table = {
+      fix_style<FixCfdFrozen>("cfd/frozen", "gas drag, lift, Magnus, buoyancy, torque from field.h5 "
+                                            "(docs/fix_cfd_frozen.md)"),
   };
   return table;
 }

@@ -1,0 +1,383 @@
+// fix cfd/frozen (see fix_cfd_frozen.h and docs/fix_cfd_frozen.md).
+//
+// Per particle i of the group, with the gas state (u_f, curl u_f) interpolated at its centre,
+// slip u = u_f - v_i and relative rotation Omega = curl u_f / 2 - omega_i:
+//   F_i += F_drag(u) + F_Saffman(u, curl u_f) + F_Magnus(u, Omega) + F_buoyancy(g)
+//   T_i += T_fluid(Omega)
+// (MODEL.md eqs. 11-13 / Schiller-Naumann, 15-19, 20-23, 24, 25-26; functions in coupling/physics).
+// A particle whose centre lies outside the gas mesh sees the no-slip wall state the field library
+// returns there (u_f = 0, curl u_f = 0): it is slowed towards rest, gets no shear lift, and is
+// counted (thermo f_ID[7], per-atom f_ID[13]).
+#include "fix_cfd_frozen.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_gravity.h"
+#include "fix_property_atom.h"
+#include "memory.h"
+#include "modify.h"
+#include "physics/buoyancy.h"
+#include "physics/drag.h"
+#include "physics/lift.h"
+#include "physics/torque.h"
+#include "update.h"
+
+namespace erodem::plugins {
+
+namespace {
+
+using erodem::physics::Vec3;
+constexpr const char* kStyle = "fix cfd/frozen";
+
+// --- keywords: declared once, driving parsing, error text and the doc page's table --------------
+struct Keyword {
+  const char* name;
+  std::vector<std::string> choices;  // allowed words; empty: a value of `kind`
+  const char* kind;                  // "path" or "positive number" when choices is empty
+  const char* units;
+  const char* default_value;
+  const char* help;
+};
+
+std::vector<std::string> drag_choices() {
+  std::vector<std::string> names;
+  for (const auto& law : erodem::physics::kDragLawNames) names.emplace_back(law.name);
+  names.emplace_back("off");
+  return names;
+}
+
+const std::vector<Keyword>& keywords() {
+  static const std::vector<Keyword> table = {
+      {"file", {}, "path", "", "(required)", "field.h5 written by foam2h5"},
+      {"drag", drag_choices(), "", "", "difelice", "drag law (Di Felice eqs. 11-13 at gas fraction 1)"},
+      {"lift", {"saffman_mei", "off"}, "", "", "saffman_mei", "shear lift (eqs. 15-19)"},
+      {"magnus", {"oesterle_dinh", "off"}, "", "", "oesterle_dinh", "rotation lift (eqs. 20-23)"},
+      {"buoyancy", {"yes", "no"}, "", "", "yes", "-V rho_f g with g of fix gravity (eq. 24)"},
+      {"torque", {"rubinow_keller", "off"}, "", "", "rubinow_keller", "fluid torque (eqs. 25-26)"},
+      {"rho", {}, "positive number", "kg/m3", "from file", "gas density"},
+      {"mu", {}, "positive number", "Pa s", "from file", "gas dynamic viscosity"},
+  };
+  return table;
+}
+
+std::string join(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
+  return out;
+}
+
+std::string allowed(const Keyword& k) {
+  if (!k.choices.empty()) return "valid: " + join(k.choices);
+  return std::string("must be a ") + k.kind + (*k.units ? std::string(" [") + k.units + "]" : "");
+}
+
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+[[noreturn]] void fail(const std::string& what) {
+  throw std::invalid_argument(std::string(kStyle) + ": " + what);
+}
+
+double positive_number(const Keyword& k, const char* text) {
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(value) || value <= 0)
+    fail(std::string(k.name) + " '" + text + "' invalid; " + allowed(k));
+  return value;
+}
+
+}  // namespace
+
+CfdFrozenOptions parse_cfd_frozen_options(int narg, char** arg) {
+  CfdFrozenOptions o;
+  std::vector<std::string> seen;
+  for (int i = 0; i < narg; i += 2) {
+    const std::string name = arg[i];
+    const Keyword* k = nullptr;
+    for (const auto& candidate : keywords())
+      if (name == candidate.name) k = &candidate;
+    if (k == nullptr) {
+      std::vector<std::string> names;
+      for (const auto& candidate : keywords()) names.emplace_back(candidate.name);
+      fail("unknown keyword '" + name + "'; valid: " + join(names));
+    }
+    if (i + 1 >= narg) fail("keyword '" + name + "' needs a value; " + allowed(*k));
+    for (const auto& s : seen)
+      if (s == name) fail("keyword '" + name + "' given twice");
+    seen.push_back(name);
+
+    const std::string value = arg[i + 1];
+    if (!k->choices.empty()) {
+      bool ok = false;
+      for (const auto& c : k->choices) ok = ok || c == value;
+      if (!ok) fail(name + " '" + value + "' unknown; " + allowed(*k));
+    }
+    if (name == "file") {
+      o.file = value;
+    } else if (name == "drag") {
+      o.drag = value == "off" ? CfdFrozenOptions::Drag::Off
+             : value == "schiller_naumann" ? CfdFrozenOptions::Drag::SchillerNaumann
+                                           : CfdFrozenOptions::Drag::DiFelice;
+    } else if (name == "lift") {
+      o.lift = value != "off";
+    } else if (name == "magnus") {
+      o.magnus = value != "off";
+    } else if (name == "buoyancy") {
+      o.buoyancy = value == "yes";
+    } else if (name == "torque") {
+      o.torque = value != "off";
+    } else if (name == "rho") {
+      o.rho = positive_number(*k, arg[i + 1]);
+    } else if (name == "mu") {
+      o.mu = positive_number(*k, arg[i + 1]);
+    }
+  }
+  if (o.file.empty())
+    fail("keyword 'file' is required (fix ID group cfd/frozen file FIELD.h5 [keyword value ...])");
+  return o;
+}
+
+// --------------------------------------------------------------------------------------------------
+
+FixCfdFrozen::FixCfdFrozen(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
+    : LAMMPS_NS::Fix(lmp, narg, arg) {
+  try {
+    options_ = parse_cfd_frozen_options(narg - 3, arg + 3);
+  } catch (const std::invalid_argument& e) {
+    error->all(FLERR, e.what());
+  }
+  try {
+    field_ = erodem::field::FrozenField::load(options_.file);
+  } catch (const std::exception& e) {  // FieldError, or bad_alloc on a huge corrupt file
+    error->all(FLERR, (std::string(kStyle) + ": " + e.what()).c_str());
+  }
+
+  rho_ = options_.rho > 0 ? options_.rho : field_->density();
+  mu_ = options_.mu > 0 ? options_.mu : field_->viscosity();
+  if (!(rho_ > 0) || !(mu_ > 0))
+    error->all(FLERR, (std::string(kStyle) + ": gas density and viscosity must be positive (file " +
+                       options_.file + " gives rho = " + num(field_->density()) +
+                       " kg/m3, mu = " + num(field_->viscosity()) +
+                       " Pa s); set them with rho R and mu M")
+                          .c_str());
+
+  const bool needs_vorticity = options_.lift || options_.magnus || options_.torque;
+  if (needs_vorticity && !field_->has_vorticity()) {
+    const char* which = options_.lift ? "lift saffman_mei" : options_.magnus ? "magnus oesterle_dinh"
+                                                                              : "torque rubinow_keller";
+    error->all(FLERR, (std::string(kStyle) + ": " + which + " needs the gas vorticity, which " +
+                       options_.file + " does not contain; export it with vorticity or turn it off")
+                          .c_str());
+  }
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->all(FLERR, (std::string(kStyle) +
+                       ": needs per-particle radius and mass (atom_style sphere or granular)")
+                          .c_str());
+  if ((options_.magnus || options_.torque) && (!atom->omega_flag || !atom->torque_flag))
+    error->all(FLERR, (std::string(kStyle) +
+                       ": magnus and torque need particle spin and torque (atom_style sphere or "
+                       "granular); or use magnus off torque off")
+                          .c_str());
+
+  vector_flag = 1;
+  size_vector = kOutputs;
+  global_freq = 1;
+  extvector = 1;
+  peratom_flag = 1;
+  size_peratom_cols = kColumns;
+  peratom_freq = 1;
+  restart_global = 1;
+
+  hint_name_ = std::string("cfd_frozen_hint_") + id;
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int c = 0; c < kColumns; ++c) per_atom_[i][c] = 0.0;
+}
+
+FixCfdFrozen::~FixCfdFrozen() {
+  atom->delete_callback(id, 0);
+  memory->destroy(per_atom_);
+}
+
+int FixCfdFrozen::setmask() { return LAMMPS_NS::FixConst::POST_FORCE; }
+
+// The location hint per particle is a LIGGGHTS property/atom: it migrates with the particle, goes
+// into restart files and starts at kNoHint (-1, global search) for inserted particles. A hint is a
+// tetrahedron index stored in a double (exact below 2^53).
+void FixCfdFrozen::post_create() {
+  if (modify->find_fix_property(hint_name_.c_str(), "property/atom", "scalar", 0, 0, style, false))
+    return;
+  const std::string no_hint = std::to_string(erodem::field::kNoHint);
+  std::vector<std::string> words = {hint_name_, "all", "property/atom", hint_name_, "scalar",
+                                    "yes", "no", "no", no_hint};
+  std::vector<char*> args;
+  for (auto& w : words) args.push_back(&w[0]);
+  modify->add_fix_property_atom(static_cast<int>(args.size()), args.data(), style);
+}
+
+void FixCfdFrozen::pre_delete(bool unfixflag) {
+  if (unfixflag && modify->find_fix_id(hint_name_.c_str())) modify->delete_fix(hint_name_.c_str());
+}
+
+void FixCfdFrozen::init() {
+  hint_ = static_cast<LAMMPS_NS::FixPropertyAtom*>(
+      modify->find_fix_property(hint_name_.c_str(), "property/atom", "scalar", 0, 0, style));
+  gravity_ = nullptr;
+  if (options_.buoyancy) {
+    const int n = modify->n_fixes_style_strict("gravity");
+    if (n != 1)
+      error->all(FLERR, (std::string(kStyle) + ": buoyancy yes takes g from exactly one fix gravity (" +
+                         std::to_string(n) + " defined); define one or use buoyancy no")
+                            .c_str());
+    gravity_ = static_cast<LAMMPS_NS::FixGravity*>(modify->find_fix_style_strict("gravity", 0));
+  }
+  log_settings();
+}
+
+void FixCfdFrozen::log_settings() const {
+  if (comm->me != 0) return;
+  const char* drag = options_.drag == CfdFrozenOptions::Drag::Off ? "off"
+                     : options_.drag == CfdFrozenOptions::Drag::SchillerNaumann ? "schiller_naumann"
+                                                                                 : "difelice";
+  char gas[160];
+  std::snprintf(gas, sizeof gas, "rho = %.6g kg/m3 (%s), mu = %.6g Pa s (%s)", rho_,
+                options_.rho > 0 ? "given" : "file", mu_, options_.mu > 0 ? "given" : "file");
+  const std::string text =
+      std::string(kStyle) + " " + id + ": " + field_->source() + "; " + gas + "; drag " + drag +
+      ", lift " + (options_.lift ? "saffman_mei" : "off") + ", magnus " +
+      (options_.magnus ? "oesterle_dinh" : "off") + ", buoyancy " + (options_.buoyancy ? "yes" : "no") +
+      ", torque " + (options_.torque ? "rubinow_keller" : "off") + "\n";
+  if (screen) std::fputs(text.c_str(), screen);
+  if (logfile) std::fputs(text.c_str(), logfile);
+}
+
+void FixCfdFrozen::setup(int vflag) { post_force(vflag); }
+
+void FixCfdFrozen::post_force(int) {
+  namespace ph = erodem::physics;
+  using ph::operator+;  // Vec3 is std::array: argument-dependent lookup does not find these
+  using ph::operator-;
+  using ph::operator*;
+  double** x = atom->x;
+  double** v = atom->v;
+  double** f = atom->f;
+  double** omega = atom->omega;
+  double** torque = atom->torque;
+  const double* radius = atom->radius;
+  const int* mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  double* hint = hint_->vector_atom;
+
+  Vec3 g{0.0, 0.0, 0.0};
+  if (gravity_) gravity_->get_gravity(g.data());
+  const bool spin = options_.magnus || options_.torque;
+  const auto law = options_.drag == CfdFrozenOptions::Drag::SchillerNaumann
+                       ? ph::DragLaw::SchillerNaumann
+                       : ph::DragLaw::DiFelice;
+
+  for (int c = 0; c < kStepsOutside; ++c) local_[c] = 0.0;
+  reduced_ = false;
+
+  for (int i = 0; i < nlocal; ++i) {
+    double* out = per_atom_[i];
+    for (int c = 0; c < kColumns; ++c) out[c] = 0.0;
+    if (!(mask[i] & groupbit)) continue;
+
+    const Vec3 xi{x[i][0], x[i][1], x[i][2]};
+    auto h = static_cast<erodem::field::Hint>(hint[i]);
+    erodem::field::GasSample gas;
+    const bool outside = field_->sample(xi, h, gas) == erodem::field::Location::Outside;
+    hint[i] = static_cast<double>(h);
+
+    const double d = 2.0 * radius[i];
+    const Vec3 slip = gas.U - Vec3{v[i][0], v[i][1], v[i][2]};
+    const Vec3 rotation =
+        spin ? 0.5 * gas.vorticity - Vec3{omega[i][0], omega[i][1], omega[i][2]} : Vec3{0, 0, 0};
+
+    const Vec3 zero{0.0, 0.0, 0.0};
+    const Vec3 drag = options_.drag == CfdFrozenOptions::Drag::Off
+                          ? zero
+                          : ph::drag_force(law, slip, d, rho_, mu_);
+    const Vec3 lift = options_.lift ? ph::saffman_mei_lift_force(slip, gas.vorticity, d, rho_, mu_) : zero;
+    const Vec3 magnus = options_.magnus ? ph::oesterle_dinh_lift_force(slip, rotation, d, rho_, mu_) : zero;
+    const Vec3 buoy = options_.buoyancy ? ph::buoyancy_force(g, d, rho_) : zero;
+    const Vec3 fluid_torque = options_.torque ? ph::rotational_torque(rotation, d, rho_, mu_) : zero;
+
+    const Vec3 total = drag + lift + magnus + buoy;
+    if (!std::isfinite(total[0] + total[1] + total[2] + fluid_torque[0] + fluid_torque[1] +
+                       fluid_torque[2])) {
+      const std::string msg = std::string(kStyle) + ": non-finite gas force on particle " +
+                              std::to_string(atom->tag[i]) + " at (" + num(xi[0]) + ", " +
+                              num(xi[1]) + ", " + num(xi[2]) + ") m, step " +
+                              std::to_string(update->ntimestep);
+      error->one(FLERR, msg.c_str());
+    }
+    for (int k = 0; k < 3; ++k) {
+      f[i][k] += total[k];
+      if (options_.torque) torque[i][k] += fluid_torque[k];
+      out[kDragX + k] = drag[k];
+      out[kLiftX + k] = lift[k];
+      out[kMagnusX + k] = magnus[k];
+      out[kTorqueX + k] = fluid_torque[k];
+      local_[kSumDragX + k] += drag[k];
+      local_[kSumLiftX + k] += lift[k] + magnus[k];
+    }
+    if (outside) {
+      out[kOutside] = 1.0;
+      local_[kNowOutside] += 1.0;
+      local_[kStepsOutside] += 1.0;
+    }
+  }
+}
+
+double FixCfdFrozen::compute_vector(int n) {
+  if (!reduced_) {
+    MPI_Allreduce(local_.data(), global_.data(), kOutputs, MPI_DOUBLE, MPI_SUM, world);
+    reduced_ = true;
+  }
+  return n == kStepsOutside ? global_[n] + steps_outside_total_ : global_[n];
+}
+
+// Global restart state: the particle-steps spent outside the gas mesh so far.
+void FixCfdFrozen::write_restart(FILE* fp) {
+  double total = 0.0;
+  MPI_Allreduce(&local_[kStepsOutside], &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  total += steps_outside_total_;
+  if (comm->me == 0) {
+    const int size = sizeof(double);
+    std::fwrite(&size, sizeof(int), 1, fp);
+    std::fwrite(&total, sizeof(double), 1, fp);
+  }
+}
+
+void FixCfdFrozen::restart(char* buf) {
+  std::memcpy(&steps_outside_total_, buf, sizeof(double));
+  local_[kStepsOutside] = 0.0;
+}
+
+void FixCfdFrozen::grow_arrays(int nmax) {
+  memory->grow(per_atom_, nmax, kColumns, "cfd/frozen:per_atom");
+  array_atom = per_atom_;
+}
+
+void FixCfdFrozen::copy_arrays(int i, int j, int) {
+  for (int c = 0; c < kColumns; ++c) per_atom_[j][c] = per_atom_[i][c];
+}
+
+double FixCfdFrozen::memory_usage() {
+  return static_cast<double>(atom->nmax) * kColumns * sizeof(double);
+}
+
+}  // namespace erodem::plugins

@@ -1,0 +1,90 @@
+// fix cfd/frozen: one-way gas forces on particles from a frozen (steady) gas field in field.h5.
+//
+//   fix ID group cfd/frozen file FIELD.h5 [drag difelice|schiller_naumann|off]
+//       [lift saffman_mei|off] [magnus oesterle_dinh|off] [buoyancy yes|no]
+//       [torque rubinow_keller|off] [rho R] [mu M]
+//
+// Every step (post_force) each particle of the group gets drag, Saffman-Mei lift, Magnus lift,
+// buoyancy and the fluid torque of the paper (MODEL.md eqs. 11-26), from the gas state
+// interpolated at its centre. This class only adapts: keywords, particle loop, per-particle state,
+// MPI sums and output; the correlations are coupling/physics, the field is coupling/field.
+// Doc page: docs/fix_cfd_frozen.md.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "fix.h"
+#include "frozen_field.h"
+
+namespace LAMMPS_NS {
+class FixGravity;
+class FixPropertyAtom;
+}  // namespace LAMMPS_NS
+
+namespace erodem::plugins {
+
+// The parsed keywords of one fix cfd/frozen (defaults as documented).
+struct CfdFrozenOptions {
+  enum class Drag { DiFelice, SchillerNaumann, Off };
+  std::string file;
+  Drag drag = Drag::DiFelice;
+  bool lift = true;       // saffman_mei
+  bool magnus = true;     // oesterle_dinh
+  bool buoyancy = true;
+  bool torque = true;     // rubinow_keller
+  double rho = -1;        // gas density [kg/m3]; < 0: from the file
+  double mu = -1;         // gas dynamic viscosity [Pa s]; < 0: from the file
+};
+
+// Parses the keyword/value pairs after the style name; throws std::invalid_argument with the
+// one-line error text (naming the keyword, the value and what is allowed).
+CfdFrozenOptions parse_cfd_frozen_options(int narg, char** arg);
+
+class FixCfdFrozen : public LAMMPS_NS::Fix {
+ public:
+  FixCfdFrozen(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
+  ~FixCfdFrozen() override;
+
+  int setmask() override;
+  void post_create() override;
+  void pre_delete(bool unfixflag) override;
+  void init() override;
+  void setup(int vflag) override;
+  void post_force(int vflag) override;
+
+  double compute_vector(int n) override;
+  void write_restart(FILE* fp) override;
+  void restart(char* buf) override;
+
+  void grow_arrays(int nmax) override;
+  void copy_arrays(int i, int j, int delflag) override;
+  double memory_usage() override;
+
+  // Per-atom output columns (f_ID[1..13] in dump custom), 0-based here.
+  enum Column { kDragX = 0, kLiftX = 3, kMagnusX = 6, kTorqueX = 9, kOutside = 12, kColumns = 13 };
+  // Global output vector (f_ID[1..8] in thermo), 0-based here.
+  enum Output { kSumDragX = 0, kSumLiftX = 3, kNowOutside = 6, kStepsOutside = 7, kOutputs = 8 };
+
+ private:
+  void log_settings() const;
+
+  CfdFrozenOptions options_;
+  std::unique_ptr<erodem::field::FrozenField> field_;
+  double rho_ = 0;  // gas density used [kg/m3]
+  double mu_ = 0;   // gas viscosity used [Pa s]
+
+  std::string hint_name_;                             // property/atom holding the location hint
+  LAMMPS_NS::FixPropertyAtom* hint_ = nullptr;        // migrates, restarts (LIGGGHTS machinery)
+  LAMMPS_NS::FixGravity* gravity_ = nullptr;          // for buoyancy
+  double** per_atom_ = nullptr;                       // kColumns per local atom (array_atom)
+
+  // This step's sums over the local particles, reduced lazily by compute_vector.
+  std::array<double, kOutputs> local_{};
+  std::array<double, kOutputs> global_{};
+  bool reduced_ = false;
+  double steps_outside_total_ = 0;  // particle-steps outside the gas mesh since the fix was defined
+};
+
+}  // namespace erodem::plugins

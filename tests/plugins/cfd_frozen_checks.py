@@ -1,0 +1,324 @@
+#!/usr/bin/python3
+"""Whole-run checks of `fix cfd/frozen` with single particles in synthetic linear gas fields.
+
+Each check writes a field with make_box_field (U = U0 + G y e_x, exactly interpolated), a small
+LIGGGHTS input, runs erodem and compares the particle's motion with a solution computed here, from
+the correlations written out again in this file (not by calling erodem's physics library):
+
+  relax_stokes      sphere at rest in uniform gas, Re < 1: v(t) = U (1 - exp(-t/tau)),
+                    tau = rho_p d^2 / (18 mu) (Stokes 1851); also the per-particle and total drag
+                    output equals 3 pi mu d (U - v).
+  relax_schiller    same at Re ~ 70 with drag schiller_naumann: RK4 solution of
+                    dv/dt = 3/4 rho_f/rho_p C_D(Re)/d |U - v| (U - v),
+                    C_D = 24/Re (1 + 0.15 Re^0.687) (Schiller & Naumann 1933).
+  settling          still gas, fix gravity, default keywords: terminal velocity = root (bisection)
+                    of (rho_p - rho_f) g pi d^3/6 = pi/8 rho_f C_D(Re) d^2 v^2 with Di Felice's C_D
+                    (24/Re for Re <= 1, (0.63 + 4.8/sqrt Re)^2 above; Dallavalle 1948).
+  outside           particle outside the gas mesh: sees still gas (documented wall state), so its
+                    velocity decays as v0 exp(-t/tau); the fix counts it (f_ID[7], f_ID[8]).
+  mpi               a particle dragged across the boundary between 2 ranks follows the same
+                    trajectory as on 1 rank (to 1e-10 relative).
+  errors            bad input: each error message names the keyword/value/file and what is allowed.
+
+Tolerances: 0.5 % of the velocity scale (issue 3); measured deviations are printed.
+"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+           "OMPI_MCA_btl_vader_single_copy_mechanism": "none",
+           "OMPI_MCA_rmaps_base_oversubscribe": "1"}
+TOL = 0.005  # 0.5 %
+NEIGHBOR_SKIN = 2e-3  # m
+
+# Air at 20 C (the field file carries rho and nu; mu = rho nu).
+RHO_F = 1.2        # kg/m3
+NU_F = 1.5e-5      # m2/s
+MU_F = RHO_F * NU_F  # Pa s
+
+
+def run(cmd, cwd, check=True):
+    proc = subprocess.run(cmd, cwd=cwd, env=dict(os.environ, **MPI_ENV), capture_output=True,
+                          text=True, timeout=300)
+    if check and proc.returncode != 0:
+        sys.exit("FAIL: %s exited %d\n%s\n%s" % (" ".join(cmd), proc.returncode, proc.stdout[-3000:],
+                                                proc.stderr[-3000:]))
+    return proc
+
+
+def thermo_table(log_path):
+    """{column name: [values]} of the (single) thermo table of a LIGGGHTS log."""
+    header, rows, inside = [], [], False
+    with open(log_path) as f:
+        for line in f:
+            words = line.split()
+            if words[:1] == ["Step"]:
+                header, inside = words, True
+            elif line.startswith("Loop time"):
+                inside = False
+            elif inside and words:
+                rows.append([float(w) for w in words])
+    return {name: [r[i] for r in rows] for i, name in enumerate(header)}
+
+
+def make_field(args, tmp, name, box, cells=(3, 3, 3), u=(0, 0, 0), shear=0.0, extra=()):
+    path = os.path.join(tmp, name)
+    cmd = [args.make_field, path, "--box"] + [repr(b) for b in box] + ["--cells"] + \
+          [str(c) for c in cells] + ["--U"] + [repr(x) for x in u] + \
+          ["--shear", repr(shear), "--rho", repr(RHO_F), "--nu", repr(NU_F)] + list(extra)
+    run(cmd, tmp)
+    return path
+
+
+def input_script(box, boundary, atom_xyz, d, rho_p, dt, steps, every, fix_line, vel=(0, 0, 0),
+                 gravity=None, thermo="step time v_x v_vx v_vy v_vz f_cfd[1] f_cfd[7] f_cfd[8]"):
+    lines = [
+        "atom_style granular", "atom_modify map array", "boundary %s" % boundary, "newton off",
+        "communicate single vel yes", "units si",
+        "region box block %r %r %r %r %r %r units box" % tuple(box), "create_box 1 box",
+        # A large skin: one particle, and few bins make neighbour builds cheap.
+        "neighbor %r bin" % NEIGHBOR_SKIN, "neigh_modify delay 0",
+        "fix m1 all property/global youngsModulus peratomtype 5.e6",
+        "fix m2 all property/global poissonsRatio peratomtype 0.45",
+        "fix m3 all property/global coefficientRestitution peratomtypepair 1 0.8",
+        "fix m4 all property/global coefficientFriction peratomtypepair 1 0.5",
+        "pair_style gran model hertz tangential history", "pair_coeff * *",
+        "timestep %r" % dt,
+        "create_atoms 1 single %r %r %r units box" % tuple(atom_xyz),
+        "set group all density %r diameter %r" % (rho_p, d),
+        "velocity all set %r %r %r units box" % tuple(vel),
+    ]
+    if gravity is not None:
+        lines.append("fix gravi all gravity %r vector 0 0 -1" % gravity)
+    lines += [
+        fix_line,
+        "fix integr all nve/sphere",
+        "variable x equal x[1]", "variable vx equal vx[1]", "variable vy equal vy[1]",
+        "variable vz equal vz[1]",
+        "thermo_style custom %s" % thermo,
+        "thermo_modify format float %22.15e norm no",
+        "thermo %d" % every, "run %d" % steps,
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def run_erodem(args, tmp, script, name, np=1, check=True):
+    path = os.path.join(tmp, "in." + name)
+    with open(path, "w") as f:
+        f.write(script)
+    log = os.path.join(tmp, "log." + name)
+    cmd = ([args.mpirun, "-np", str(np)] if np > 1 else []) + \
+          [args.erodem, "-in", path, "-log", log, "-screen", "none"]
+    proc = run(cmd, tmp, check)
+    return proc, log
+
+
+def stokes_tau(rho_p, d):
+    return rho_p * d * d / (18.0 * MU_F)
+
+
+# --- checks ----------------------------------------------------------------------------------------
+
+def check_relax_stokes(args, tmp):
+    d, rho_p, U = 100e-6, 2500.0, 0.1   # Re at full slip = 0.8 < 1: Stokes drag throughout
+    box = (0, 0.01, 0, 0.01, 0, 0.01)
+    field = make_field(args, tmp, "uniform.h5", (-0.001, -0.001, -0.001, 0.011, 0.011, 0.011),
+                       u=(U, 0, 0))
+    script = input_script(box, "p p p", (0.005, 0.005, 0.005), d, rho_p, 1e-4, 3000, 100,
+                          "fix cfd all cfd/frozen file %s buoyancy no" % field,
+                          thermo="step time v_vx f_cfd[1] f_cfd[4] f_cfd[7]")
+    _, log = run_erodem(args, tmp, script, "relax_stokes")
+    t = thermo_table(log)
+    tau = stokes_tau(rho_p, d)
+    worst_v = max(abs(v - U * (1 - math.exp(-s / tau))) / U for s, v in zip(t["Time"], t["vx"]))
+    # Drag output vs Stokes drag at the printed velocity (the fix saw the half-step velocity, so
+    # this comparison carries an O(dt/tau) = 0.13 % offset; well inside 0.5 %).
+    f_scale = 3 * math.pi * MU_F * d * U
+    worst_f = max(abs(f - 3 * math.pi * MU_F * d * (U - v)) / f_scale
+                  for f, v in zip(t["cfd[1]"], t["vx"]))
+    if worst_v > TOL or worst_f > TOL or max(t["cfd[7]"]) != 0 or max(map(abs, t["cfd[4]"])) != 0:
+        sys.exit("FAIL relax_stokes: velocity off by %.3e U, drag off by %.3e, outside %s, lift %s"
+                 % (worst_v, worst_f, max(t["cfd[7]"]), max(map(abs, t["cfd[4]"]))))
+    print("OK relax_stokes: v(t) within %.2e U of U(1-exp(-t/tau)), tau = %.5f s; drag within %.2e"
+          % (worst_v, tau, worst_f))
+
+
+def schiller_naumann_cd(re):
+    return 24.0 / re * (1 + 0.15 * re ** 0.687) if re < 1000 else 0.44
+
+
+def check_relax_schiller(args, tmp):
+    d, rho_p, U = 100e-6, 2500.0, 10.0   # Re at full slip = 80
+    box = (0, 0.01, 0, 0.01, 0, 0.01)
+    field = make_field(args, tmp, "uniform.h5", (-0.001, -0.001, -0.001, 0.011, 0.011, 0.011),
+                       u=(U, 0, 0))
+    dt, steps, every = 1e-5, 8000, 200
+    script = input_script(box, "p p p", (0.005, 0.005, 0.005), d, rho_p, dt, steps, every,
+                          "fix cfd all cfd/frozen file %s drag schiller_naumann buoyancy no" % field,
+                          thermo="step time v_vx")
+    _, log = run_erodem(args, tmp, script, "relax_schiller")
+    t = thermo_table(log)
+
+    def accel(v):
+        slip = U - v
+        if slip == 0:
+            return 0.0
+        re = RHO_F * d * abs(slip) / MU_F
+        return 0.75 * RHO_F / rho_p * schiller_naumann_cd(re) / d * abs(slip) * slip
+
+    sub = 2  # RK4 steps per time step (RK4 error ~ (dt/tau)^4: negligible)
+    h, v, ref = dt / sub, 0.0, {}
+    for n in range(steps * sub + 1):
+        if n % (every * sub) == 0:
+            ref[n // sub] = v
+        k1 = accel(v)
+        k2 = accel(v + 0.5 * h * k1)
+        k3 = accel(v + 0.5 * h * k2)
+        k4 = accel(v + h * k3)
+        v += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    worst = max(abs(vx - ref[int(step)]) / U for step, vx in zip(t["Step"], t["vx"]))
+    if worst > TOL or t["vx"][-1] < 0.8 * U:
+        sys.exit("FAIL relax_schiller: off the RK4 solution by %.3e U (final v %.4f of %.1f m/s)"
+                 % (worst, t["vx"][-1], U))
+    print("OK relax_schiller: within %.2e U of the RK4 solution (v: 0 -> %.4f m/s)"
+          % (worst, t["vx"][-1]))
+
+
+def difelice_cd(re):
+    return 24.0 / re if re <= 1 else (0.63 + 4.8 / math.sqrt(re)) ** 2
+
+
+def check_settling(args, tmp):
+    d, rho_p, g = 150e-6, 2650.0, 9.81
+    box = (0, 0.01, 0, 0.01, 0, 0.01)
+    field = make_field(args, tmp, "still.h5", (-0.001, -0.001, -0.001, 0.011, 0.011, 0.011))
+    script = input_script(box, "p p p", (0.005, 0.005, 0.005), d, rho_p, 1e-4, 15000, 500,
+                          "fix cfd all cfd/frozen file %s" % field, gravity=g,
+                          thermo="step time v_vx v_vz f_cfd[1] f_cfd[3] f_cfd[7]")
+    _, log = run_erodem(args, tmp, script, "settling")
+    t = thermo_table(log)
+
+    def imbalance(v):  # net downward force at settling speed v
+        re = RHO_F * d * v / MU_F
+        weight = (rho_p - RHO_F) * g * math.pi * d ** 3 / 6
+        return weight - math.pi / 8 * RHO_F * difelice_cd(re) * d * d * v * v
+
+    lo, hi = 1e-6, 100.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if imbalance(mid) > 0 else (lo, mid)
+    v_t = 0.5 * (lo + hi)
+    measured = -t["vz"][-1]
+    err = abs(measured - v_t) / v_t
+    steady = abs(t["vz"][-1] - t["vz"][-2]) / v_t
+    if err > TOL or steady > 1e-4 or abs(t["vx"][-1]) > 1e-9 * v_t:
+        sys.exit("FAIL settling: %.6f m/s vs drag balance %.6f m/s (%.3e), steady %.1e, vx %.1e"
+                 % (measured, v_t, err, steady, t["vx"][-1]))
+    print("OK settling: terminal %.6f m/s, drag-balance root %.6f m/s (Re %.2f): %.2e relative"
+          % (measured, v_t, RHO_F * d * v_t / MU_F, err))
+
+
+def check_outside(args, tmp):
+    d, rho_p, v0 = 100e-6, 2500.0, 0.05
+    box = (0, 0.01, 0, 0.01, 0, 0.01)
+    # Gas (moving fast, 5 m/s along x) only in x > 6 mm; the particle stays at x = 2 mm.
+    field = make_field(args, tmp, "half.h5", (0.006, -0.001, -0.001, 0.011, 0.011, 0.011),
+                       u=(5.0, 0, 0))
+    steps, dt = 2000, 1e-4
+    script = input_script(box, "f p f", (0.002, 0.005, 0.005), d, rho_p, dt, steps, 100,
+                          "fix cfd all cfd/frozen file %s buoyancy no" % field, vel=(0, v0, 0),
+                          thermo="step time v_x v_vx v_vy f_cfd[7] f_cfd[8]")
+    _, log = run_erodem(args, tmp, script, "outside")
+    t = thermo_table(log)
+    tau = stokes_tau(rho_p, d)
+    worst = max(abs(v - v0 * math.exp(-s / tau)) / v0 for s, v in zip(t["Time"], t["vy"]))
+    if worst > TOL or max(map(abs, t["vx"])) > 0 or set(t["cfd[7]"]) != {1.0} \
+            or t["cfd[8]"][-1] != steps + 1:
+        sys.exit("FAIL outside: vy off exp decay by %.3e v0, vx %s, outside %s, particle-steps %s"
+                 % (worst, max(map(abs, t["vx"])), set(t["cfd[7]"]), t["cfd[8]"][-1]))
+    print("OK outside: still-gas decay within %.2e v0, counted outside every step (%d particle-steps)"
+          % (worst, t["cfd[8]"][-1]))
+
+
+def check_mpi(args, tmp):
+    d, rho_p, U = 100e-6, 2500.0, 0.2
+    box = (0, 0.02, 0, 0.01, 0, 0.01)   # longest in x: 2 ranks split at x = 0.01
+    field = make_field(args, tmp, "uniform.h5", (-0.001, -0.001, -0.001, 0.021, 0.011, 0.011),
+                       cells=(6, 3, 3), u=(U, 0, 0.02), shear=5.0)
+    script = input_script(box, "p p p", (0.004, 0.005, 0.005), d, rho_p, 1e-4, 1500, 100,
+                          "fix cfd all cfd/frozen file %s buoyancy no" % field,
+                          thermo="step time v_x v_vx v_vy v_vz f_cfd[1] f_cfd[4] f_cfd[5]")
+    _, log1 = run_erodem(args, tmp, script, "mpi1")
+    _, log2 = run_erodem(args, tmp, script, "mpi2", np=2)
+    if "2 by 1 by 1 MPI processor grid" not in open(log2).read():
+        sys.exit("FAIL mpi: expected a 2 by 1 by 1 processor grid")
+    t1, t2 = thermo_table(log1), thermo_table(log2)
+    xs = t1["x"]
+    if not (min(xs) < 0.01 < max(xs)):
+        sys.exit("FAIL mpi: the particle did not cross x = 0.01 m (x from %.4f to %.4f)"
+                 % (min(xs), max(xs)))
+    worst = 0.0
+    for key in t1:
+        for a, b in zip(t1[key], t2[key]):
+            worst = max(worst, abs(a - b) / max(abs(a), 1e-300))
+    if worst > 1e-10 or len(t1["Step"]) != len(t2["Step"]):
+        sys.exit("FAIL mpi: 2-rank trajectory differs by %.3e relative" % worst)
+    print("OK mpi: crossing x = 0.01 m (x %.4f -> %.4f), 1 and 2 ranks agree to %.1e"
+          % (xs[0], xs[-1], worst))
+
+
+def check_errors(args, tmp):
+    box = (0, 0.01, 0, 0.01, 0, 0.01)
+    good = make_field(args, tmp, "good.h5", (-0.001, -0.001, -0.001, 0.011, 0.011, 0.011))
+    novort = make_field(args, tmp, "novort.h5", (-0.001, -0.001, -0.001, 0.011, 0.011, 0.011),
+                        extra=["--no-vorticity"])
+    missing = os.path.join(tmp, "no_such_field.h5")
+    cases = [
+        ("file %s dragg difelice" % good, ["unknown keyword 'dragg'", "valid: file, drag"]),
+        ("file %s drag difelic" % good,
+         ["drag 'difelic' unknown; valid: difelice, schiller_naumann, off"]),
+        ("file %s lift" % good, ["keyword 'lift' needs a value; valid: saffman_mei, off"]),
+        ("file %s mu -1.8e-5" % good, ["mu '-1.8e-5' invalid; must be a positive number [Pa s]"]),
+        ("file %s drag off drag difelice" % good, ["keyword 'drag' given twice"]),
+        ("drag off", ["keyword 'file' is required"]),
+        ("file %s" % missing, [missing]),
+        ("file %s" % novort, ["lift saffman_mei needs the gas vorticity", novort]),
+        ("file %s buoyancy yes lift off magnus off torque off" % good,
+         ["buoyancy yes takes g from exactly one fix gravity (0 defined)"]),
+    ]
+    for i, (keywords, expected) in enumerate(cases):
+        script = input_script(box, "p p p", (0.005, 0.005, 0.005), 1e-4, 2500.0, 1e-4, 10, 10,
+                              "fix cfd all cfd/frozen " + keywords)
+        proc, log = run_erodem(args, tmp, script, "error%d" % i, check=False)
+        text = open(log, errors="replace").read() if os.path.exists(log) else ""
+        errors = [l for l in (text + proc.stdout + proc.stderr).splitlines() if "ERROR" in l]
+        if proc.returncode == 0 or not errors or not all(e in errors[0] for e in expected):
+            sys.exit("FAIL errors: 'fix cfd all cfd/frozen %s': exit %d, error line %r, expected %r"
+                     % (keywords, proc.returncode, errors[:1], expected))
+        print("OK error: %s" % errors[0].strip())
+
+
+CHECKS = {"relax_stokes": check_relax_stokes, "relax_schiller": check_relax_schiller,
+          "settling": check_settling, "outside": check_outside, "mpi": check_mpi,
+          "errors": check_errors}
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("check", choices=sorted(CHECKS))
+    p.add_argument("--erodem", required=True)
+    p.add_argument("--make-field", required=True, dest="make_field")
+    p.add_argument("--mpirun", default="mpirun")
+    args = p.parse_args()
+    args.erodem = os.path.abspath(args.erodem)
+    args.make_field = os.path.abspath(args.make_field)
+    with tempfile.TemporaryDirectory() as tmp:
+        CHECKS[args.check](args, tmp)
+
+
+if __name__ == "__main__":
+    main()
