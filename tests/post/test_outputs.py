@@ -172,6 +172,18 @@ class Comparisons(unittest.TestCase):
         np.testing.assert_allclose(cols["from_csv_rate_sem_m_s"], cols["raw_rate_sem_m_s"],
                                    rtol=1e-9)
 
+    def test_compare_normalized_shapes(self):
+        # Runs differing only by a factor (0.5, 1, 2) have identical normalized curves: 1 at the
+        # zone-1 bin, 2/3 at zone 2, 1/3 at zone 3, 0.1/3 elsewhere.
+        out = os.path.join(self.tmp.name, "cmpn")
+        compare([(f"u{u}", [d]) for u, (d, *_ ) in self.cases.items()], out, normalize=True)
+        _, cols = read_csv_table(os.path.join(out, "compare_extrados.csv"))
+        expect = np.full(60, 0.1 / 3)
+        expect[[11, 35, 57]] = [1.0, 2 / 3, 1 / 3]
+        for u in self.cases:
+            np.testing.assert_allclose(cols[f"u{u}_rate_rel"], expect, rtol=1e-9)
+            np.testing.assert_allclose(cols[f"u{u}_rate_sem_rel"], 0.2 * expect, rtol=1e-6)
+
     def test_compare_rejects_different_bins(self):
         d = self.cases[30.48][0]
         with self.assertRaisesRegex(PostError, "bins differ"):

@@ -25,8 +25,12 @@ def column_prefix(label):
 
 def compare(runs, out_dir, name="compare_extrados", bend_json=None,
             bin_deg=binning.DEFAULT_BIN_DEG, band_deg=binning.DEFAULT_BAND_DEG,
-            which="extrados", title=""):
-    """runs = [(label, [paths])]; returns {label: (rate, sem, peaks)}."""
+            which="extrados", title="", normalize=False):
+    """runs = [(label, [paths])]; returns {label: (rate, sem, peaks)}.
+
+    normalize divides each run's curve (and band) by its own maximum, to compare the shapes of
+    wear laws of different magnitude (e.g. SIEM against LIGGGHTS' finnie).
+    """
     if not runs:
         raise PostError("no runs given; use --run LABEL PATH [PATH ...]")
     labels = [lbl for lbl, _ in runs]
@@ -43,15 +47,20 @@ def compare(runs, out_dir, name="compare_extrados", bend_json=None,
         elif len(edges) != len(edges0) or np.max(np.abs(edges - edges0)) > 1e-9:
             raise PostError(f"run '{label}': its bend-angle bins differ from run '{labels[0]}' "
                             "(different bend angle or bin width)")
+        if normalize:
+            top = np.nanmax(rate) if np.any(rate > 0) else 1.0
+            rate, sem = rate / top, None if sem is None else sem / top
         found = peakmod.find_peaks(0.5 * (edges[:-1] + edges[1:]), rate)
         curves.append((label, rate, sem, nw, found))
     os.makedirs(out_dir, exist_ok=True)
     mid = 0.5 * (edges0[:-1] + edges0[1:])
     header, cols = ["theta_lo_deg", "theta_hi_deg", "theta_mid_deg"], [edges0[:-1], edges0[1:], mid]
+    unit = "rel" if normalize else "m_s"
     for p, (label, rate, sem, nw, _) in zip(prefixes, curves):
-        header += [f"{p}_rate_m_s", f"{p}_rate_sem_m_s"]
+        header += [f"{p}_rate_{unit}", f"{p}_rate_sem_{unit}"]
         cols += [rate, sem if sem is not None else np.full(len(rate), np.nan)]
-    meta = {"curve": f"{which} wear rate, sum W / (sum area * window) per bin",
+    meta = {"curve": f"{which} wear rate, sum W / (sum area * window) per bin"
+                     + (", divided by each run's maximum" if normalize else ""),
             "extrados_band_deg": f"{band_deg:g}", "sem": "batch means over sub-windows, "
             "std/sqrt(K); nan with a single window"}
     meta.update({f"run {p}": f"{label} ({nw} sub-window(s)): {' '.join(paths)}"
@@ -59,12 +68,14 @@ def compare(runs, out_dir, name="compare_extrados", bend_json=None,
     write_csv(os.path.join(out_dir, f"{name}.csv"), header, cols, meta)
     rows = [(label, pk) for label, _, _, _, found in curves for pk in found]
     write_csv(os.path.join(out_dir, f"{name}_peaks.csv"),
-              ["run", "rank", "theta_deg", "rate_m_s", "prominence_m_s"],
+              ["run", "rank", "theta_deg", f"rate_{unit}", f"prominence_{unit}"],
               [[r[0] for r in rows], [r[1].rank for r in rows], [r[1].x for r in rows],
                [r[1].value for r in rows], [r[1].prominence for r in rows]])
     plotting.plot_compare(mid, [(lbl, r, s, nw) for lbl, r, s, nw, _ in curves], angle0,
                           os.path.join(out_dir, f"{name}.png"),
-                          title or f"{which} wear rate (bands: ±1 s.e., batch means)")
+                          title or f"{which} wear rate (bands: ±1 s.e., batch means)",
+                          ylabel="rate / maximum of the run (-)" if normalize
+                          else "penetration rate (m/s)")
     return {lbl: (r, s, f) for lbl, r, s, _, f in curves}
 
 
@@ -85,6 +96,8 @@ def main(argv=None):
                    help="full width of the extrados band, deg (default %(default)s)")
     p.add_argument("--wall", action="store_true",
                    help="compare whole-circumference curves instead of the extrados band")
+    p.add_argument("--normalize", action="store_true",
+                   help="divide each curve by its maximum (compare shapes of different wear laws)")
     p.add_argument("--out", default=".", help="output directory (default: current)")
     p.add_argument("--name", default="compare_extrados",
                    help="base name of the outputs (default %(default)s)")
@@ -95,12 +108,13 @@ def main(argv=None):
         if bad:
             raise PostError(f"--run {bad[0][0]}: give a label and at least one path")
         res = compare([(r[0], r[1:]) for r in a.run], a.out, a.name, a.bend, a.bin_deg,
-                      a.band_deg, "wall" if a.wall else "extrados", a.title)
+                      a.band_deg, "wall" if a.wall else "extrados", a.title, a.normalize)
     except PostError as e:
         print(f"erodem-compare: error: {e}", file=sys.stderr)
         return 2
     for label, (_, _, found) in res.items():
-        print(f"{label}: " + ("; ".join(f"peak {pk.rank} {pk.x:.1f} deg {pk.value:.4e} m/s"
+        unit = "(rel)" if a.normalize else "m/s"
+        print(f"{label}: " + ("; ".join(f"peak {pk.rank} {pk.x:.1f} deg {pk.value:.4e} {unit}"
                                         for pk in found) or "no peak"))
     print(f"wrote {os.path.join(a.out, a.name)}.png/.csv/_peaks.csv")
     return 0

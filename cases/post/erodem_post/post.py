@@ -22,6 +22,7 @@ import numpy as np
 from . import binning, peaks as peakmod, plotting
 from .errors import PostError
 from .geometry import BendGeometry
+from .vtkdump import KINDS as VTK_KINDS, read_vtk_dump
 from .wearfile import read_run
 
 CASE_BEND = os.path.join("geometry", "bend.json")
@@ -176,13 +177,33 @@ def case_wear_files(case_dir):
     return files
 
 
+def read_any(paths, skip_empty_windows=False, vtk_field=None, vtk_kind="depth", window=None):
+    """Wear CSV files of one run, or one LIGGGHTS VTK mesh dump: (total, sub_windows)."""
+    vtks = [p for p in paths if str(p).endswith(".vtk")]
+    if not vtks:
+        if vtk_field or window:
+            raise PostError("--vtk-field/--window apply to a VTK dump (*.vtk) only")
+        return read_run(paths, skip_empty_windows)
+    if len(paths) != 1:
+        raise PostError(f"give one VTK dump per run, not {len(paths)} files ({', '.join(paths)})")
+    if not vtk_field:
+        raise PostError(f"{paths[0]}: --vtk-field NAME is required for a VTK dump")
+    return read_vtk_dump(paths[0], vtk_field, vtk_kind, window), []
+
+
 def post_files(wear_files, bend_json, out_dir, skip_empty_windows=False,
                bin_deg=binning.DEFAULT_BIN_DEG, band_deg=binning.DEFAULT_BAND_DEG,
                phi_bin_deg=binning.DEFAULT_PHI_BIN_DEG, leg_bin_m=None,
                n_peaks=peakmod.DEFAULT_N_PEAKS,
                peak_separation_deg=peakmod.DEFAULT_MIN_SEPARATION_DEG,
-               peak_prominence=peakmod.DEFAULT_MIN_PROMINENCE, title=""):
-    """Post-process given wear files on a given bend; returns the summary dict."""
+               peak_prominence=peakmod.DEFAULT_MIN_PROMINENCE, title="", vtk_field=None,
+               vtk_kind="depth", window=None, wall_density=None):
+    """Post-process given wear files on a given bend; returns the summary dict.
+
+    A single `.vtk` input is a LIGGGHTS mesh dump: vtk_field names its per-triangle field,
+    vtk_kind says how to read it (erodem_post.vtkdump) and window = (start_s, end_s) is the time
+    over which it accumulated. wall_density (kg/m3) overrides the files' value.
+    """
     if not (isinstance(n_peaks, int) and n_peaks >= 1):
         raise PostError(f"number of peaks = {n_peaks} must be an integer >= 1")
     if not peak_separation_deg >= 0:
@@ -190,7 +211,13 @@ def post_files(wear_files, bend_json, out_dir, skip_empty_windows=False,
     if not 0 <= peak_prominence < 1:
         raise PostError(f"peak prominence = {peak_prominence} must be a fraction in [0, 1)")
     bend = BendGeometry.from_json(bend_json)
-    wear, subs = read_run(wear_files, skip_empty_windows)
+    wear, subs = read_any(wear_files, skip_empty_windows, vtk_field, vtk_kind, window)
+    if wall_density is not None:
+        if not wall_density > 0:
+            raise PostError(f"wall density = {wall_density} kg/m3 must be positive")
+        wear.wall_density = float(wall_density)
+        for sub in subs:
+            sub.wall_density = float(wall_density)
     prof = binning.profile(wear, bend, subs, bin_deg=bin_deg, band_deg=band_deg,
                            phi_bin_deg=phi_bin_deg, leg_bin_m=leg_bin_m)
     found = peakmod.find_peaks(prof.extrados.mid, prof.extrados.rate, n=n_peaks,
@@ -257,12 +284,23 @@ def main(argv=None):
     p.add_argument("--peak-prominence", type=float, default=peakmod.DEFAULT_MIN_PROMINENCE,
                    help="minimum prominence as a fraction of the curve's maximum "
                         "(default %(default)s)")
+    p.add_argument("--wall-density", type=float, default=None,
+                   help="wall density, kg/m3, overriding the wear files' value (for kg rates)")
+    p.add_argument("--vtk-field", metavar="NAME",
+                   help="for a LIGGGHTS `dump mesh/gran/VTK` file: the per-triangle field to "
+                        "bin (e.g. wear for `wear finnie`, siem_volume)")
+    p.add_argument("--vtk-kind", choices=VTK_KINDS, default="depth",
+                   help="the VTK field is a depth in m (W = value x area) or a volume in m3 "
+                        "(default %(default)s)")
+    p.add_argument("--window", type=float, nargs=2, metavar=("START_S", "END_S"),
+                   help="accumulation window of a VTK dump, s")
     p.add_argument("--title", default="", help="title of the figures")
     p.add_argument("-q", "--quiet", action="store_true", help="do not print the summary")
     a = p.parse_args(argv)
     opts = dict(bin_deg=a.bin_deg, band_deg=a.band_deg, phi_bin_deg=a.phi_bin_deg,
                 leg_bin_m=a.leg_bin_m, n_peaks=a.peaks, peak_separation_deg=a.peak_separation_deg,
-                peak_prominence=a.peak_prominence, title=a.title)
+                peak_prominence=a.peak_prominence, title=a.title, vtk_field=a.vtk_field,
+                vtk_kind=a.vtk_kind, window=a.window, wall_density=a.wall_density)
     try:
         if len(a.inputs) == 1 and os.path.isdir(a.inputs[0]):
             s = post_case(a.inputs[0], bend_json=a.bend, out_dir=a.out, **opts)
