@@ -1,0 +1,428 @@
+// fix wear/siem: SIEM wear of mesh walls (see fix_wear_siem.h, docs/fix_wear_siem.md).
+#include "fix_wear_siem.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_mesh_surface.h"
+#include "fix_property_atom.h"
+#include "fix_wall_gran.h"
+#include "group.h"
+#include "mesh_module_injection.h"
+#include "modify.h"
+#include "physics/siem.h"
+#include "tri_mesh.h"
+#include "update.h"
+
+namespace erodem::plugins {
+
+namespace {
+
+using LAMMPS_NS::FixMeshSurface;
+using LAMMPS_NS::FixWallGran;
+
+// The module that negates the contact force in place (MeshModuleStress): ours must run first so
+// that it sees the force on the particle.
+constexpr const char* kStressModule = "stress";
+
+// Keywords after the mesh list, with what they take (for the error text and the doc page).
+struct Keyword {
+  const char* name;
+  const char* help;
+};
+constexpr Keyword kKeywords[] = {
+    {"flow_pressure", "P: the wall's plastic flow pressure [Pa], > 0 (required)"},
+    {"k", "K: the factor of eq. 27, W = E_shear/(K p) [-], > 0 (default 4.0)"},
+    {"start", "T: simulated time at which accumulation begins [s], >= 0 (default 0)"},
+    {"wall_density", "RHO: wall density [kg/m3], > 0, for the mass-loss rate (default: none)"},
+    {"file", "PATH every N: per-triangle CSV every N steps"},
+};
+
+std::string allowed_keywords() {
+  std::string list;
+  for (const Keyword& k : kKeywords) list += (list.empty() ? "" : ", ") + std::string(k.name);
+  return list;
+}
+
+bool is_keyword(const char* word) {
+  return std::any_of(std::begin(kKeywords), std::end(kKeywords),
+                     [&](const Keyword& k) { return std::strcmp(k.name, word) == 0; });
+}
+
+// Rows of the restart buffer and of the gathered output table (doubles).
+constexpr int kRestartFormat = 1;
+constexpr int kOutputColumns = 10;  // id, cx, cy, cz, nx, ny, nz, area, E, impacts
+
+}  // namespace
+
+// ------------------------------------------------------------------------------------------------
+
+FixWearSiem::FixWearSiem(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  parse(narg, arg);
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extscalar = 0;
+  extvector = 0;
+  restart_global = 1;
+  nevery = file_every_ > 0 ? file_every_ : 1;
+  settings_.groupbit = groupbit;
+
+  for (const std::string& mesh_id : mesh_ids_) {
+    FixWallGran* wall = nullptr;
+    FixMeshSurface* mesh = find_wall_mesh(mesh_id, &wall);
+    if (has_mesh_module(*mesh, MeshModuleSiem::kModuleName)) {
+      fail("mesh '" + mesh_id + "' already has a fix wear/siem; use one fix per mesh");
+    }
+    auto* module = new MeshModuleSiem(lmp, mesh, wall, settings_);
+    insert_mesh_module(*mesh, MeshModuleSiem::kModuleName, module, kStressModule);
+    modules_.push_back(module);
+    attached_.push_back(true);
+  }
+}
+
+FixWearSiem::~FixWearSiem() {
+  // MeshModule's destructor is not virtual: delete through our own type. The modules were
+  // detached in pre_delete when this fix was unfixed; at program end the meshes are gone.
+  for (MeshModuleSiem* module : modules_) delete module;
+}
+
+[[noreturn]] void FixWearSiem::fail(const std::string& message) const {
+  error->all(FLERR, ("fix wear/siem: " + message).c_str());
+  std::abort();  // not reached: Error::all ends the run
+}
+
+void FixWearSiem::parse(int narg, char** arg) {
+  auto number = [&](int i, const char* what) {
+    if (i >= narg) fail(std::string("keyword '") + arg[i - 1] + "' needs a value: " + what);
+    char* end = nullptr;
+    errno = 0;
+    const double value = std::strtod(arg[i], &end);
+    if (end == arg[i] || *end != '\0' || errno == ERANGE || !std::isfinite(value)) {
+      fail(std::string(arg[i - 1]) + " expects a number (" + what + "), got '" + arg[i] + "'");
+    }
+    return value;
+  };
+
+  int i = 3;
+  if (i >= narg || std::strcmp(arg[i], "mesh") != 0) {
+    fail("expected 'mesh MESHID [MESHID ...]' after the style name; syntax: fix ID group "
+         "wear/siem mesh MESHID [MESHID ...] flow_pressure P [k K] [start T] "
+         "[wall_density RHO] [file PATH every N]");
+  }
+  for (++i; i < narg && !is_keyword(arg[i]); ++i) mesh_ids_.emplace_back(arg[i]);
+  if (mesh_ids_.empty()) fail("'mesh' needs at least one mesh id (a fix mesh/surface ID)");
+
+  while (i < narg) {
+    const std::string key = arg[i];
+    if (key == "flow_pressure") {
+      settings_.flow_pressure = number(i + 1, "the wall's plastic flow pressure p [Pa], > 0");
+      if (!(settings_.flow_pressure > 0.0)) {
+        fail(std::string("flow_pressure must be > 0 Pa, got '") + arg[i + 1] + "'");
+      }
+      have_flow_pressure_ = true;
+      i += 2;
+    } else if (key == "k") {
+      settings_.k = number(i + 1, "the factor of eq. 27 [-], > 0");
+      if (!(settings_.k > 0.0)) fail(std::string("k must be > 0, got '") + arg[i + 1] + "'");
+      i += 2;
+    } else if (key == "start") {
+      settings_.start_time = number(i + 1, "simulated time [s], >= 0");
+      if (settings_.start_time < 0.0) {
+        fail(std::string("start must be >= 0 s, got '") + arg[i + 1] + "'");
+      }
+      i += 2;
+    } else if (key == "wall_density") {
+      settings_.wall_density = number(i + 1, "wall density [kg/m3], > 0");
+      if (!(settings_.wall_density > 0.0)) {
+        fail(std::string("wall_density must be > 0 kg/m3, got '") + arg[i + 1] + "'");
+      }
+      i += 2;
+    } else if (key == "file") {
+      if (i + 3 >= narg || std::strcmp(arg[i + 2], "every") != 0) {
+        fail("'file' takes 'PATH every N' (N: steps between writes, > 0)");
+      }
+      file_path_ = arg[i + 1];
+      const double every = number(i + 3, "steps between writes, integer > 0");
+      if (!(every >= 1.0) || every != std::floor(every) || every > 1e9) {
+        fail(std::string("file ... every N needs an integer N > 0, got '") + arg[i + 3] + "'");
+      }
+      file_every_ = static_cast<int>(every);
+      i += 4;
+    } else {
+      fail("unknown keyword '" + key + "'; allowed after the mesh list: " + allowed_keywords());
+    }
+  }
+  if (!have_flow_pressure_) {
+    fail("keyword 'flow_pressure' is required (the wall's plastic flow pressure p [Pa], > 0)");
+  }
+}
+
+FixMeshSurface* FixWearSiem::find_wall_mesh(const std::string& mesh_id, FixWallGran** wall) const {
+  LAMMPS_NS::Fix* fix = modify->find_fix_id(mesh_id.c_str());
+  if (fix == nullptr) {
+    fail("mesh '" + mesh_id + "' not found; it must be the ID of a fix mesh/surface defined "
+         "before this fix");
+  }
+  auto* mesh = dynamic_cast<FixMeshSurface*>(fix);
+  if (mesh == nullptr) {
+    fail("'" + mesh_id + "' is a fix " + fix->style + ", not a fix mesh/surface");
+  }
+  for (int j = 0; j < modify->nfix; ++j) {
+    LAMMPS_NS::Fix* other = modify->fix[j];
+    if (other == nullptr || std::strncmp(other->style, "wall/gran", 9) != 0) continue;
+    auto* candidate = dynamic_cast<FixWallGran*>(other);
+    if (candidate == nullptr || !candidate->is_mesh_wall()) continue;
+    for (int m = 0; m < candidate->n_meshes(); ++m) {
+      if (candidate->mesh_list()[m] == mesh) {
+        *wall = candidate;
+        return mesh;
+      }
+    }
+  }
+  fail("mesh '" + mesh_id + "' is not a wall mesh: no fix wall/gran lists it (define `fix ... "
+       "wall/gran ... mesh n_meshes N meshes " + mesh_id + " ...` before this fix)");
+}
+
+int FixWearSiem::setmask() {
+  return file_every_ > 0 ? LAMMPS_NS::FixConst::END_OF_STEP : 0;
+}
+
+void FixWearSiem::post_create_pre_restart() {
+  // Per particle, one scalar per mesh: the last step it touched that mesh (restart yes: a contact
+  // under way when the restart file was written is not counted again). Created here, not in the
+  // constructor, because LIGGGHTS puts fixes made during construction into the slot of this one.
+  constexpr const char* kNeverTouched = "-1.0e18";  // no step is adjacent to this one
+  for (size_t m = 0; m < modules_.size(); ++m) {
+    std::string name = std::string("siem_contact_") + id + "_" + mesh_ids_[m];
+    std::vector<std::string> words = {name, "all", "property/atom", name, "scalar",
+                                      "yes", "no", "no", kNeverTouched};
+    std::vector<char*> argv;
+    for (std::string& w : words) argv.push_back(&w[0]);
+    LAMMPS_NS::FixPropertyAtom* state =
+        modify->add_fix_property_atom(static_cast<int>(argv.size()), argv.data(), style);
+    modules_[m]->set_contact_state(state);
+    state_ids_.push_back(name);
+  }
+}
+
+void FixWearSiem::pre_delete(bool unfixflag) {
+  // On `unfix` the meshes are still there and must stop calling our modules. At program end
+  // (unfixflag false) the mesh fixes were deleted before this one: touch nothing.
+  if (!unfixflag) return;
+  for (size_t m = 0; m < modules_.size(); ++m) {
+    if (!attached_[m]) continue;
+    if (modify->find_fix_id(mesh_ids_[m].c_str()) != nullptr) {
+      remove_mesh_module(*modules_[m]->fix_mesh_surface(), MeshModuleSiem::kModuleName);
+    }
+    attached_[m] = false;
+  }
+  for (const std::string& name : state_ids_) {
+    if (modify->find_fix_id(name.c_str()) != nullptr) modify->delete_fix(name.c_str());
+  }
+}
+
+void FixWearSiem::init() {
+  for (size_t m = 0; m < modules_.size(); ++m) {
+    if (modify->find_fix_id(mesh_ids_[m].c_str()) != modules_[m]->fix_mesh_surface()) {
+      fail("mesh '" + mesh_ids_[m] + "' was removed or replaced; unfix this fix first");
+    }
+  }
+  if (atom->omega == nullptr && comm->me == 0) {
+    error->warning(FLERR, "fix wear/siem: atom style has no angular velocity; v_t ignores "
+                          "particle rotation");
+  }
+}
+
+void FixWearSiem::setup(int) {
+  // Derived fields (volume, rates) are right from the first dump of a run, also after a restart.
+  const double now = current_time();
+  for (MeshModuleSiem* module : modules_) module->update_derived(now);
+}
+
+double FixWearSiem::current_time() const {
+  return update->atime + static_cast<double>(update->ntimestep - update->atimestep) * update->dt;
+}
+
+void FixWearSiem::end_of_step() {
+  if (file_every_ > 0 && update->ntimestep % file_every_ == 0) write_files();
+}
+
+double FixWearSiem::compute_scalar() { return compute_vector(0); }
+
+double FixWearSiem::compute_vector(int i) {
+  double local[2] = {0.0, 0.0};
+  for (const MeshModuleSiem* module : modules_) {
+    local[0] += module->local_energy();
+    local[1] += module->local_impacts();
+  }
+  double total[2];
+  MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, world);
+  switch (i) {
+    case 0: return total[0];
+    case 1: return physics::siem_removed_volume(total[0], settings_.flow_pressure, settings_.k);
+    case 2: return total[1];
+    default: return 0.0;
+  }
+}
+
+// --- restart: the totals of every triangle, by global triangle id ------------------------------
+// Layout (doubles): format, number of meshes, then per mesh: triangle count, (id, E, impacts)...
+
+void FixWearSiem::write_restart(FILE* fp) {
+  std::vector<double> buffer = {static_cast<double>(kRestartFormat),
+                                static_cast<double>(modules_.size())};
+  for (const MeshModuleSiem* module : modules_) {
+    std::vector<double> mine;
+    for (const SiemTriangleTotals& row : module->owned_totals()) {
+      mine.insert(mine.end(), {static_cast<double>(row.id), row.energy, row.impacts});
+    }
+    int count = static_cast<int>(mine.size());
+    std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+    MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+    int total = 0;
+    if (comm->me == 0) {
+      for (int p = 0; p < comm->nprocs; ++p) {
+        offsets[p] = total;
+        total += counts[p];
+      }
+    }
+    std::vector<double> all(std::max(total, 1));
+    MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                MPI_DOUBLE, 0, world);
+    if (comm->me == 0) {
+      buffer.push_back(total / 3);
+      buffer.insert(buffer.end(), all.begin(), all.begin() + total);
+    }
+  }
+  if (comm->me == 0) {
+    const int size = static_cast<int>(buffer.size() * sizeof(double));
+    std::fwrite(&size, sizeof(int), 1, fp);
+    std::fwrite(buffer.data(), sizeof(double), buffer.size(), fp);
+  }
+}
+
+void FixWearSiem::restart(char* buf) {
+  const auto* list = reinterpret_cast<const double*>(buf);
+  if (static_cast<int>(list[0]) != kRestartFormat) {
+    fail("restart data has an unknown format (" + std::to_string(list[0]) + ")");
+  }
+  const int n_meshes = static_cast<int>(list[1]);
+  if (n_meshes != static_cast<int>(modules_.size())) {
+    fail("restart data holds " + std::to_string(n_meshes) + " mesh(es), this fix names " +
+         std::to_string(modules_.size()) + "; name the same meshes as before the restart");
+  }
+  int pos = 2;
+  for (MeshModuleSiem* module : modules_) {
+    const int n_rows = static_cast<int>(list[pos++]);
+    std::vector<SiemTriangleTotals> rows(n_rows);
+    for (int r = 0; r < n_rows; ++r, pos += 3) {
+      rows[r] = {static_cast<int>(list[pos]), list[pos + 1], list[pos + 2]};
+    }
+    module->set_totals(rows);
+  }
+}
+
+// --- per-triangle CSV (format read by cases/post/erodem_post/wearfile.py) ----------------------
+
+std::string FixWearSiem::file_name(const std::string& mesh_id) const {
+  std::string path = file_path_;
+  const size_t star = path.find('*');
+  if (star != std::string::npos) path.replace(star, 1, std::to_string(update->ntimestep));
+  if (modules_.size() > 1) {
+    const size_t slash = path.find_last_of('/');
+    const size_t dot = path.find_last_of('.');
+    const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+    path.insert(has_ext ? dot : path.size(), "_" + mesh_id);
+  }
+  return path;
+}
+
+void FixWearSiem::write_files() {
+  for (size_t m = 0; m < modules_.size(); ++m) {
+    write_mesh_file(*modules_[m], file_name(mesh_ids_[m]));
+  }
+}
+
+void FixWearSiem::write_mesh_file(const MeshModuleSiem& module, const std::string& path) const {
+  LAMMPS_NS::TriMesh* mesh = module.fix_mesh_surface()->triMesh();
+  std::vector<double> mine;
+  for (const SiemTriangleTotals& row : module.owned_totals()) {
+    const int i = row.local;
+    double c[3], n[3];
+    mesh->center(i, c);
+    mesh->surfaceNorm(i, n);
+    mine.insert(mine.end(), {static_cast<double>(row.id), c[0], c[1], c[2], n[0], n[1], n[2],
+                             mesh->areaElem(i), row.energy, row.impacts});
+  }
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  int total = 0;
+  if (comm->me == 0) {
+    for (int p = 0; p < comm->nprocs; ++p) {
+      offsets[p] = total;
+      total += counts[p];
+    }
+  }
+  std::vector<double> all(std::max(total, 1));
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+              MPI_DOUBLE, 0, world);
+
+  int ok = 1;
+  if (comm->me == 0) {
+    std::vector<const double*> rows;
+    for (int r = 0; r < total / kOutputColumns; ++r) rows.push_back(&all[r * kOutputColumns]);
+    std::sort(rows.begin(), rows.end(), [](const double* a, const double* b) { return a[0] < b[0]; });
+
+    const SiemSettings& s = settings_;
+    const double now = current_time();
+    const double window = now - s.start_time;
+    std::ofstream out(path);
+    out << std::setprecision(10);
+    out << "# erodem wear/siem: shear impact energy wear (MODEL.md eqs. 27-28)\n"
+        << "# mesh = " << module.fix_mesh_surface()->id << "\n"
+        << "# window_start_s = " << s.start_time << "\n"
+        << "# window_end_s = " << now << "\n"
+        << "# flow_pressure_Pa = " << s.flow_pressure << "\n"
+        << "# k = " << s.k << "\n"
+        << "# wall_density_kg_m3 = ";
+    if (s.wall_density > 0.0) out << s.wall_density; else out << "nan";
+    out << "\n# time = " << now << "\n"
+        << "# step = " << update->ntimestep << "\n"
+        << "# units: tri = global triangle id (STL order); c = centroid [m]; n = unit normal; "
+           "W = E_shear/(k p) [m3]; rate = W/(area (window_end - window_start)) [m/s]; "
+           "mass_rate = wall_density * rate [kg/(m2 s)]\n"
+        << "tri,cx_m,cy_m,cz_m,nx,ny,nz,area_m2,E_shear_J,W_m3,impacts,rate_m_s,"
+           "mass_rate_kg_m2_s\n";
+    for (const double* r : rows) {
+      const double volume = physics::siem_removed_volume(r[8], s.flow_pressure, s.k);
+      const double rate = window > 0.0 ? volume / (r[7] * window) : 0.0;
+      out << static_cast<long>(r[0]);
+      for (int c = 1; c < 8; ++c) out << ',' << r[c];
+      out << ',' << r[8] << ',' << volume << ',' << static_cast<long>(r[9]) << ',' << rate << ',';
+      if (s.wall_density > 0.0) out << s.wall_density * rate; else out << "nan";
+      out << '\n';
+    }
+    ok = out.good() ? 1 : 0;
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok) fail("cannot write file '" + path + "'");
+}
+
+}  // namespace erodem::plugins

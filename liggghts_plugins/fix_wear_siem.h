@@ -1,0 +1,74 @@
+// fix ID group wear/siem mesh MESHID [MESHID ...] flow_pressure P [k K] [start T]
+//     [wall_density RHO] [file PATH every N]
+//
+// Shear impact energy model (SIEM) wear of mesh walls (MODEL.md eqs. 27-28; docs/fix_wear_siem.md):
+// per triangle of each named wall mesh, the shear impact energy E_shear = -sum F_ct.v_t dt over
+// particle contacts (only while F_ct.v_t < 0 and F_ct.v < 0), the number of impacts, the removed
+// volume W = E_shear/(k p) and the wear rate over the window that starts at `start`.
+//
+// This fix is the adapter: it parses and checks the command, puts one MeshModuleSiem into each
+// mesh (which does the per-contact work), keeps the per-particle contact state (impact counting)
+// in a fix property/atom, writes/reads the accumulated totals in restart files, reduces global
+// totals for thermo and writes the per-triangle CSV file.
+//
+// Global scalar: total E_shear [J]. Global vector (3): total E_shear [J], total W [m3], total
+// impacts, summed over all named meshes. Intensive (not divided by the atom count).
+#ifdef FIX_CLASS
+// Registered at run time by erodem (erodem_styles.cpp), not through style_fix.h.
+#else
+
+#ifndef ERODEM_FIX_WEAR_SIEM_H
+#define ERODEM_FIX_WEAR_SIEM_H
+
+#include <string>
+#include <vector>
+
+#include "fix.h"
+#include "mesh_module_siem.h"
+
+namespace erodem::plugins {
+
+class FixWearSiem : public LAMMPS_NS::Fix {
+ public:
+  static constexpr const char* kStyle = "wear/siem";
+
+  FixWearSiem(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
+  ~FixWearSiem() override;
+
+  int setmask() override;
+  void post_create_pre_restart() override;
+  void pre_delete(bool unfixflag) override;
+  void init() override;
+  void setup(int vflag) override;
+  void end_of_step() override;
+
+  double compute_scalar() override;
+  double compute_vector(int i) override;
+
+  void write_restart(FILE* fp) override;
+  void restart(char* buf) override;
+
+ private:
+  void parse(int narg, char** arg);
+  LAMMPS_NS::FixMeshSurface* find_wall_mesh(const std::string& mesh_id,
+                                            LAMMPS_NS::FixWallGran** wall) const;
+  double current_time() const;
+  void write_files();
+  void write_mesh_file(const MeshModuleSiem& module, const std::string& path) const;
+  std::string file_name(const std::string& mesh_id) const;
+  [[noreturn]] void fail(const std::string& message) const;
+
+  SiemSettings settings_;
+  bool have_flow_pressure_ = false;
+  std::vector<std::string> mesh_ids_;
+  std::vector<MeshModuleSiem*> modules_;   // owned; detached from the meshes in pre_delete
+  std::vector<bool> attached_;
+  std::vector<std::string> state_ids_;      // per mesh: fix property/atom, last-contact steps
+  std::string file_path_;                   // empty: no file output
+  int file_every_ = 0;
+};
+
+}  // namespace erodem::plugins
+
+#endif
+#endif

@@ -1,0 +1,195 @@
+// SIEM wear accumulator of one wall mesh (see mesh_module_siem.h; MODEL.md eqs. 27-28).
+#include "mesh_module_siem.h"
+
+#include <string>
+#include <unordered_map>
+
+#include "atom.h"
+#include "error.h"
+#include "fix_mesh_surface.h"
+#include "fix_property_atom.h"
+#include "fix_wall_gran.h"
+#include "physics/siem.h"
+#include "physics/vec3.h"
+#include "scalar_container.h"
+#include "tri_mesh.h"
+#include "update.h"
+
+namespace erodem::plugins {
+
+namespace {
+
+using physics::Vec3;
+// Vec3 is a std::array: its operators (physics/vec3.h) are not found by argument lookup.
+using physics::operator+;
+using physics::operator-;
+using physics::operator*;
+
+// Element property names: the keywords users give to `dump mesh/gran/VTK`.
+constexpr const char* kEnergyName = "siem_energy";
+constexpr const char* kImpactsName = "siem_impacts";
+constexpr const char* kVolumeName = "siem_volume";
+constexpr const char* kRateName = "siem_rate";
+constexpr const char* kMassRateName = "siem_mass_rate";
+constexpr const char* kEnergyStepName = "siem_energy_step";
+constexpr const char* kImpactsStepName = "siem_impacts_step";
+
+Vec3 to_vec(const double* a) { return {a[0], a[1], a[2]}; }
+
+Vec3 tangential_part(const Vec3& a, const Vec3& n) { return a - physics::dot(a, n) * n; }
+
+// MeshModule's constructor takes the mesh fix's argument cursor by reference (stock modules parse
+// their keywords from the fix mesh/surface line); ours has no keywords there.
+int& no_arguments() {
+  static int cursor = 0;
+  cursor = 0;
+  return cursor;
+}
+
+}  // namespace
+
+MeshModuleSiem::MeshModuleSiem(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::FixMeshSurface* fix_mesh_surface,
+                               LAMMPS_NS::FixWallGran* wall, const SiemSettings& settings)
+    : MeshModule(lmp, no_arguments(), 0, nullptr, fix_mesh_surface),
+      wall_(wall),
+      settings_(settings) {
+  // Totals travel with their triangle between ranks (comm_exchange_borders); the per-step
+  // increments are summed from ghost copies onto owners (comm_reverse).
+  energy_ = element_property(kEnergyName, "comm_exchange_borders");
+  impacts_ = element_property(kImpactsName, "comm_exchange_borders");
+  energy_step_ = element_property(kEnergyStepName, "comm_reverse");
+  impacts_step_ = element_property(kImpactsStepName, "comm_reverse");
+  volume_ = element_property(kVolumeName, "comm_exchange_borders");
+  rate_ = element_property(kRateName, "comm_exchange_borders");
+  if (settings_.wall_density > 0.0) mass_rate_ = element_property(kMassRateName, "comm_exchange_borders");
+}
+
+LAMMPS_NS::ScalarContainer<double>* MeshModuleSiem::element_property(const char* name,
+                                                                     const char* comm) {
+  using Container = LAMMPS_NS::ScalarContainer<double>;
+  // A property left by an earlier (unfixed) fix wear/siem on this mesh is reused, not re-added
+  // (re-adding is an error in LIGGGHTS); its values are reset.
+  Container* c = mesh->prop().getElementProperty<Container>(name);
+  if (c == nullptr) {
+    c = mesh->prop().addElementProperty<Container>(name, comm, "frame_invariant", "restart_no");
+  }
+  if (c == nullptr) {
+    error->all(FLERR, (std::string("fix wear/siem: cannot add element property '") + name +
+                       "' to mesh " + fix_mesh->id).c_str());
+  }
+  c->setAll(0.0);
+  return c;
+}
+
+void MeshModuleSiem::set_contact_state(LAMMPS_NS::FixPropertyAtom* state) {
+  contact_state_ = state;
+}
+
+double MeshModuleSiem::current_time() const {
+  return update->atime + static_cast<double>(update->ntimestep - update->atimestep) * update->dt;
+}
+
+void MeshModuleSiem::pre_force(int) {
+  // The mesh has just cleared its comm_reverse containers; clear ours explicitly anyway so the
+  // step sums never depend on that detail.
+  energy_step_->setAll(0.0);
+  impacts_step_->setAll(0.0);
+  in_step_ = true;
+  // ntimestep is already this step's number: current_time() is the time at its end.
+  accumulating_ = current_time() > settings_.start_time;
+}
+
+void MeshModuleSiem::add_particle_contribution(int ip, double* frc, double* delta, int iTri,
+                                               double* v_wall) {
+  if (!in_step_) return;                  // setup force pass
+  if (!wall_->computeflag()) return;      // compute wall/gran/local re-evaluation, frc == 0
+  if (!(atom->mask[ip] & settings_.groupbit)) return;
+
+  // Impact bookkeeping runs also before the window opens, so that a contact already under way
+  // at `start` is not counted as a new impact.
+  const bool begins = contact_state_ != nullptr && [&] {
+    double& last = contact_state_->vector_atom[ip];
+    const auto now = static_cast<double>(update->ntimestep);
+    const bool new_contact = last != now && last != now - 1.0;
+    last = now;
+    return new_contact;
+  }();
+  if (!accumulating_) return;
+  if (begins) (*impacts_step_)(iTri) += 1.0;
+
+  const Vec3 lever = to_vec(delta);
+  const double lever_len = physics::norm(lever);
+  if (lever_len <= 0.0) return;
+  const Vec3 n = (1.0 / lever_len) * lever;
+
+  const Vec3 v_rel = to_vec(atom->v[ip]) - to_vec(v_wall);
+  const Vec3 omega = atom->omega != nullptr ? to_vec(atom->omega[ip]) : Vec3{0.0, 0.0, 0.0};
+  const Vec3 v_contact = v_rel + physics::cross(omega, lever);
+  const Vec3 f_t = tangential_part(to_vec(frc), n);
+  const Vec3 v_t = tangential_part(v_contact, n);
+
+  (*energy_step_)(iTri) += physics::siem_energy_increment(f_t, v_t, v_rel, update->dt);
+}
+
+void MeshModuleSiem::final_integrate() {
+  // Runs after the mesh's reverse communication: step containers of owned triangles now hold
+  // the contributions of all ranks.
+  in_step_ = false;
+  const int n_owned = mesh->sizeLocal();
+  for (int i = 0; i < n_owned; ++i) {
+    (*energy_)(i) += (*energy_step_)(i);
+    (*impacts_)(i) += (*impacts_step_)(i);
+  }
+  update_derived(current_time());
+}
+
+void MeshModuleSiem::update_derived(double now) {
+  const double window = now - settings_.start_time;
+  const int n_owned = mesh->sizeLocal();
+  for (int i = 0; i < n_owned; ++i) {
+    const double volume =
+        physics::siem_removed_volume((*energy_)(i), settings_.flow_pressure, settings_.k);
+    (*volume_)(i) = volume;
+    const double rate = window > 0.0 ? volume / (mesh->areaElem(i) * window) : 0.0;
+    (*rate_)(i) = rate;
+    if (mass_rate_ != nullptr) (*mass_rate_)(i) = settings_.wall_density * rate;
+  }
+}
+
+double MeshModuleSiem::local_energy() const {
+  double sum = 0.0;
+  for (int i = 0; i < mesh->sizeLocal(); ++i) sum += (*energy_)(i);
+  return sum;
+}
+
+double MeshModuleSiem::local_impacts() const {
+  double sum = 0.0;
+  for (int i = 0; i < mesh->sizeLocal(); ++i) sum += (*impacts_)(i);
+  return sum;
+}
+
+std::vector<SiemTriangleTotals> MeshModuleSiem::owned_totals() const {
+  std::vector<SiemTriangleTotals> rows;
+  rows.reserve(mesh->sizeLocal());
+  for (int i = 0; i < mesh->sizeLocal(); ++i) {
+    rows.push_back({mesh->id(i), (*energy_)(i), (*impacts_)(i), i});
+  }
+  return rows;
+}
+
+void MeshModuleSiem::set_totals(const std::vector<SiemTriangleTotals>& rows) {
+  // Every local copy (owned or ghost image) of a triangle gets its totals.
+  std::unordered_map<int, std::vector<int>> copies;
+  const int n_local = mesh->sizeLocal() + mesh->sizeGhost();
+  for (int i = 0; i < n_local; ++i) copies[mesh->id(i)].push_back(i);
+  for (const SiemTriangleTotals& row : rows) {
+    const auto it = copies.find(row.id);
+    if (it == copies.end()) continue;
+    for (const int i : it->second) {
+      (*energy_)(i) = row.energy;
+      (*impacts_)(i) = row.impacts;
+    }
+  }
+}
+
+}  // namespace erodem::plugins

@@ -1,0 +1,104 @@
+// Per-triangle SIEM wear accumulator of one wall mesh: the MeshModule that `fix wear/siem` puts
+// into a `fix mesh/surface` (mesh_module_injection.h), ahead of `stress`, so that it sees every
+// particle-wall contact of that mesh with the force on the particle.
+//
+// Per contact step (MODEL.md eq. 28, physics/siem.h for the sign convention):
+//   n = delta/|delta| (delta: particle centre -> contact point), F_ct = F - (F.n) n with F the
+//   contact force on the particle, v_c = v + omega x delta - v_wall, v_t = v_c - (v_c.n) n,
+//   dE = -F_ct.v_t dt while F_ct.v_t < 0 and F_ct.(v - v_wall) < 0.
+// Per triangle, as mesh element properties (so `dump mesh/gran/VTK ... siem_energy ...` writes
+// them): siem_energy E_shear [J], siem_impacts (contacts that began there), siem_volume
+// W = E_shear/(k p) [m3] (eq. 27), siem_rate W/(A (t - start)) [m/s] and, with a wall density,
+// siem_mass_rate rho_wall * siem_rate [kg/(m2 s)].
+//
+// MPI: contacts on ghost triangles go into comm_reverse step containers that the mesh adds onto
+// the owners in its final_integrate; final_integrate() here then folds them into the totals of
+// owned triangles. Only owned triangles' totals are meaningful (ghost copies are refreshed when
+// the mesh exchanges borders). Totals are not mesh restart properties (the mesh re-reads its
+// restart data before this module exists); fix wear/siem stores them in its own restart data.
+#pragma once
+
+#include <vector>
+
+#include "mesh_module.h"
+
+namespace LAMMPS_NS {
+class FixMeshSurface;
+class FixWallGran;
+class FixPropertyAtom;
+template <typename T>
+class ScalarContainer;
+}  // namespace LAMMPS_NS
+
+namespace erodem::plugins {
+
+struct SiemSettings {
+  double flow_pressure = 0.0;  // p [Pa]
+  double k = 4.0;              // eq. 27 factor [-]
+  double start_time = 0.0;     // accumulation begins at this simulated time [s]
+  double wall_density = 0.0;   // rho_wall [kg/m3]; <= 0: not given, no mass-loss rate
+  int groupbit = 0;            // particles counted
+};
+
+// One row of a triangle's accumulated state, for restart and output (global triangle id).
+struct SiemTriangleTotals {
+  int id;
+  double energy;
+  double impacts;
+  int local = -1;  // index in this rank's mesh (owned_totals only)
+};
+
+class MeshModuleSiem : public LAMMPS_NS::MeshModule {
+ public:
+  static constexpr const char* kModuleName = "siem";
+
+  MeshModuleSiem(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::FixMeshSurface* fix_mesh,
+                 LAMMPS_NS::FixWallGran* wall, const SiemSettings& settings);
+
+  // Per-atom record (scalar fix property/atom) of the last step each particle touched this mesh:
+  // an impact is a contact that begins, i.e. no touch in the previous step.
+  void set_contact_state(LAMMPS_NS::FixPropertyAtom* state);
+
+  void pre_force(int vflag) override;
+  void add_particle_contribution(int ip, double* frc, double* delta, int iTri,
+                                 double* v_wall) override;
+  void final_integrate() override;
+
+  // Recomputes siem_volume, siem_rate, siem_mass_rate of owned triangles for time `now` [s].
+  void update_derived(double now);
+
+  // Sums over this rank's owned triangles.
+  double local_energy() const;
+  double local_impacts() const;
+
+  // Owned triangles' totals (restart, file output); set_totals assigns by global triangle id
+  // to every local (owned or ghost) copy of that triangle.
+  std::vector<SiemTriangleTotals> owned_totals() const;
+  void set_totals(const std::vector<SiemTriangleTotals>& rows);
+
+  const SiemSettings& settings() const { return settings_; }
+  LAMMPS_NS::FixMeshSurface* fix_mesh_surface() const { return fix_mesh; }
+
+ private:
+  LAMMPS_NS::ScalarContainer<double>* element_property(const char* name, const char* comm);
+  double current_time() const;
+
+  LAMMPS_NS::FixWallGran* wall_;
+  SiemSettings settings_;
+  LAMMPS_NS::FixPropertyAtom* contact_state_ = nullptr;
+
+  // true between this step's pre_force and final_integrate: contacts seen outside (the force
+  // pass of a run's setup) are not counted, they repeat the previous step's.
+  bool in_step_ = false;
+  bool accumulating_ = false;  // this step lies in the window (t > start)
+
+  LAMMPS_NS::ScalarContainer<double>* energy_;
+  LAMMPS_NS::ScalarContainer<double>* energy_step_;
+  LAMMPS_NS::ScalarContainer<double>* impacts_;
+  LAMMPS_NS::ScalarContainer<double>* impacts_step_;
+  LAMMPS_NS::ScalarContainer<double>* volume_;
+  LAMMPS_NS::ScalarContainer<double>* rate_;
+  LAMMPS_NS::ScalarContainer<double>* mass_rate_ = nullptr;
+};
+
+}  // namespace erodem::plugins

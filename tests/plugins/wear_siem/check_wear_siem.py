@@ -1,0 +1,522 @@
+#!/usr/bin/python3
+"""Checks of `fix wear/siem` (liggghts_plugins/fix_wear_siem.*, docs/fix_wear_siem.md), run by ctest.
+
+Every case runs erodem on spheres of 2 mm (2500 kg/m3) hitting the flat 8-triangle strip strip.stl
+(z = 0, normal +z) with `fix wall/gran model hooke/stiffness tangential history`, no gas, and
+compares with values obtained independently: reference_contact.py (the same linear
+spring-dashpot + Coulomb law integrated on its own at a 10x finer step), analytic results
+(restitution of the damped oscillator; Coulomb sliding under gravity), or another erodem run
+(ranks, restart).
+
+  oblique    E_shear of one oblique impact (sticking and gross-sliding cases) vs the reference, 1 %;
+             W = E_shear/(k p) in the CSV and thermo; impacts = 1.
+  normal     head-on impact: E_shear < 1e-12 J; rebound ratio = analytic e(gamma_n) within 1 %.
+  conditions eq. 28's conditions: rolling without slip gives E_shear ~ 0 while sliding under gravity
+             gives the analytic Coulomb work; a spinning sphere hitting head-on gets friction but
+             no E_shear (F_ct . v > 0); after a particle leaves the wall E_shear stays; a sphere
+             bouncing twice counts 2 impacts.
+  touched    several spheres on chosen triangles: E_shear, W and impacts nonzero exactly on them.
+  window     `start`: impacts before it count nothing, one under way at it counts its remaining
+             shear energy but no impact; rate over [start, t]; two meshes in one fix (floor and
+             roof), one CSV each, thermo totals over both.
+  mpi        a row of impacts, mesh across the 2-rank boundary (one contact on a ghost triangle):
+             per-triangle E_shear equal on 1 and 2 ranks within 1e-9, impacts identical.
+  restart    run split by write_restart/read_restart (contact under way at the split) equals the
+             straight run per triangle within 1e-9 (E_shear) and exactly (impacts).
+  errors     bad input: unknown mesh, missing/negative flow_pressure, mesh not used by wall/gran,
+             unknown keyword: one clear error line each, no crash.
+"""
+import argparse
+import csv
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import reference_contact as ref
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+MESH = os.path.join(HERE, "strip.stl")
+# scripts/env.sh: OpenMPI as root in containers without the single-copy mechanism.
+MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+           "OMPI_MCA_btl_vader_single_copy_mechanism": "none",
+           "OMPI_MCA_rmaps_base_oversubscribe": "1"}
+
+# Particle and contact (kn/kt in the paper's ratio 2100:600, scaled up so that overlaps stay
+# below 0.5 % of the radius and the lever arm is unambiguous).
+RADIUS = 1.0e-3          # m
+DENSITY = 2500.0         # kg/m3
+MASS = DENSITY * 4.0 / 3.0 * math.pi * RADIUS ** 3
+KN = 2.1e6               # N/m
+KT = 6.0e5               # N/m
+MU = 0.3                 # -
+E_REST = 0.8             # -
+GAMMA_N = ref.damping_per_mass(E_REST, KN, MASS)  # 1/s
+DT = 1.0e-8              # s, ~1400 steps per contact
+H_REF = 1.0e-9           # s, reference step
+FLOW_PRESSURE = 1.0e9    # Pa
+K_SIEM = 4.0
+WALL_DENSITY = 2700.0    # kg/m3
+GAP = 1.0e-7             # m, initial gap between sphere and wall
+# Triangle centroids of strip.stl (x, y) [m], by global triangle id.
+CENTROIDS = [(-0.025 + 0.01 * (i // 2) + (0.00667 if i % 2 == 0 else 0.00333),
+              -0.00167 if i % 2 == 0 else 0.00167) for i in range(8)]
+
+failures = []
+
+
+def check(ok, message):
+    print(("ok   " if ok else "FAIL ") + message)
+    if not ok:
+        failures.append(message)
+
+
+def rel(a, b):
+    return abs(a - b) / max(abs(b), 1e-300)
+
+
+# --- running erodem ---------------------------------------------------------------------------
+
+def write_data(path, spheres):
+    """spheres: list of (x, y, z, vx, vy, vz, wx, wy, wz)."""
+    with open(path, "w") as f:
+        f.write("LIGGGHTS data: fix wear/siem test spheres (SI)\n\n%d atoms\n1 atom types\n"
+                "-0.03 0.03 xlo xhi\n-0.01 0.01 ylo yhi\n-0.005 0.01 zlo zhi\n\nAtoms\n\n"
+                % len(spheres))
+        for i, s in enumerate(spheres, start=1):
+            f.write("%d 1 %.17g %.17g %.17g %.17g %.17g\n"
+                    % (i, 2 * RADIUS, DENSITY, s[0], s[1], s[2]))
+        f.write("\nVelocities\n\n")
+        for i, s in enumerate(spheres, start=1):
+            f.write("%d %s\n" % (i, " ".join("%.17g" % c for c in s[3:9])))
+
+
+def setup_lines(procs=1, gravity=0.0, mu=MU):
+    """Everything up to (not including) the wear fix, for a new run from data.lmp."""
+    return f"""atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+processors {procs} 1 1
+read_data data.lmp
+neighbor 0.0005 bin
+neigh_modify delay 0
+""" + contact_lines(gravity, mu)
+
+
+def contact_lines(gravity=0.0, mu=MU):
+    return f"""fix m1 all property/global kn peratomtypepair 1 {KN!r}
+fix m2 all property/global kt peratomtypepair 1 {KT!r}
+fix m3 all property/global gamman peratomtypepair 1 {GAMMA_N!r}
+fix m4 all property/global gammat peratomtypepair 1 0.0
+fix m5 all property/global coefficientFriction peratomtypepair 1 {mu!r}
+pair_style gran model hooke/stiffness tangential history
+pair_coeff * *
+timestep {DT!r}
+fix wall all mesh/surface file {MESH} type 1
+fix wg all wall/gran model hooke/stiffness tangential history mesh n_meshes 1 meshes wall
+fix grav all gravity {gravity!r} vector 0 0 -1
+"""
+
+
+WEAR_FIX = (f"fix wear all wear/siem mesh wall flow_pressure {FLOW_PRESSURE!r} k {K_SIEM!r} "
+            f"wall_density {WALL_DENSITY!r} file wear_*.csv every {{every}}\n")
+
+TAIL = """fix integr all nve/sphere
+variable vx1 equal vx[1]
+variable vz1 equal vz[1]
+variable wy1 equal omegay[1]
+thermo_style custom step time f_wear f_wear[1] f_wear[2] f_wear[3] v_vx1 v_vz1 v_wy1
+thermo_modify format float %.15g
+thermo {thermo}
+run {steps}
+"""
+
+
+def run_erodem(args, workdir, script, procs=1, expect_fail=False):
+    path = os.path.join(workdir, "in.case")
+    with open(path, "w") as f:
+        f.write(script)
+    cmd = [args.erodem, "-in", "in.case", "-log", "log.case", "-echo", "screen"]
+    if procs > 1:
+        cmd = [args.mpirun, "-np", str(procs)] + cmd
+    # errors="replace": after an ERROR line LIGGGHTS-PUBLIC sometimes prints a "Tip of the day"
+    # whose text is not valid UTF-8 in Debian's build.
+    proc = subprocess.run(cmd, cwd=workdir, env=dict(os.environ, **MPI_ENV), capture_output=True,
+                          text=True, errors="replace", timeout=300)
+    if not expect_fail and proc.returncode != 0:
+        sys.exit("FAIL: erodem exited %d in %s\n%s%s" % (proc.returncode, workdir,
+                                                        proc.stdout[-3000:], proc.stderr[-3000:]))
+    return proc
+
+
+def thermo_rows(workdir):
+    rows, inside = [], False
+    with open(os.path.join(workdir, "log.case")) as f:
+        for line in f:
+            words = line.split()
+            if words[:1] == ["Step"]:
+                inside = True
+            elif line.startswith("Loop time"):
+                inside = False
+            elif inside and words:
+                rows.append([float(w) for w in words])
+    return rows
+
+
+def read_csv(path):
+    """(metadata dict, rows as dicts of floats) of a wear/siem CSV file."""
+    meta, header, rows = {}, None, []
+    with open(path) as f:
+        for line in f:
+            s = line.strip()
+            if s.startswith("#"):
+                if "=" in s:
+                    k, v = s[1:].split("=", 1)
+                    meta[k.strip()] = v.strip()
+            elif header is None:
+                header = next(csv.reader([s]))
+            elif s:
+                rows.append({k: float(v) for k, v in zip(header, next(csv.reader([s])))})
+    return meta, header, rows
+
+
+def run_case(args, spheres, steps, every=None, procs=1, gravity=0.0, mu=MU, thermo=100, extra=""):
+    """Runs a fresh case; returns (workdir, final CSV (meta, header, rows), thermo rows)."""
+    every = every or steps
+    workdir = tempfile.mkdtemp(prefix="wear_siem_")
+    write_data(os.path.join(workdir, "data.lmp"), spheres)
+    script = (setup_lines(procs, gravity, mu) + WEAR_FIX.format(every=every) + extra
+              + TAIL.format(thermo=thermo, steps=steps))
+    run_erodem(args, workdir, script, procs)
+    return workdir, read_csv(os.path.join(workdir, "wear_%d.csv" % steps)), thermo_rows(workdir)
+
+
+def sphere_at(tri, vx, vz, wy=0.0, vy=0.0, z=None):
+    cx, cy = CENTROIDS[tri]
+    return (cx, cy, RADIUS + GAP if z is None else z, vx, vy, vz, 0.0, wy, 0.0)
+
+
+def reference(v0, w0=(0.0, 0.0, 0.0), t_end=2.0e-5, gravity=0.0, z0=None, mu=MU, h=H_REF,
+              t_start=0.0):
+    return ref.simulate([0.0, 0.0, RADIUS + GAP if z0 is None else z0], list(v0), list(w0), RADIUS,
+                        DENSITY, KN, KT, GAMMA_N, mu, t_end, h, gravity=gravity, t_start=t_start)
+
+
+# --- checks ----------------------------------------------------------------------------------
+
+def check_oblique(args):
+    steps = 2000  # 20 us: approach (1e-7 m gap), contact of ~14 us, flight
+    for label, vx, vz in (("sticking (45 deg)", 1.0, -1.0), ("gross sliding (9.5 deg)", 3.0, -0.5)):
+        r_fine = reference((vx, 0.0, vz), t_end=steps * DT)
+        r_half = reference((vx, 0.0, vz), t_end=steps * DT, h=H_REF / 2)
+        check(rel(r_fine["E_shear"], r_half["E_shear"]) < 1e-3,
+              f"{label}: reference converged (dt vs dt/2: {r_fine['E_shear']:.6e} vs "
+              f"{r_half['E_shear']:.6e} J)")
+        check(r_fine["max_overlap"] < 5e-3 * RADIUS, f"{label}: overlap "
+              f"{r_fine['max_overlap'] / RADIUS:.2%} of R, lever arm unambiguous")
+        _, (meta, header, rows), thermo = run_case(args, [sphere_at(0, vx, vz)], steps)
+        e_fix = rows[0]["E_shear_J"]
+        check(rel(e_fix, r_fine["E_shear"]) < 0.01,
+              f"{label}: E_shear {e_fix:.6e} J vs reference {r_fine['E_shear']:.6e} J "
+              f"({rel(e_fix, r_fine['E_shear']):.3%})")
+        w_expected = e_fix / (K_SIEM * FLOW_PRESSURE)
+        check(rel(rows[0]["W_m3"], w_expected) < 1e-8, f"{label}: W_m3 = E_shear/(k p)")
+        window = float(meta["window_end_s"]) - float(meta["window_start_s"])
+        rate = w_expected / (rows[0]["area_m2"] * window)
+        check(rel(rows[0]["rate_m_s"], rate) < 1e-8 and
+              rel(rows[0]["mass_rate_kg_m2_s"], WALL_DENSITY * rate) < 1e-8,
+              f"{label}: rate = W/(A window), mass rate = rho rate")
+        check(rows[0]["impacts"] == 1, f"{label}: impacts = {rows[0]['impacts']:g} (1 expected)")
+        last = thermo[-1]
+        check(rel(last[2], e_fix) < 1e-9 and rel(last[3], e_fix) < 1e-9 and
+              rel(last[4], w_expected) < 1e-8 and last[5] == 1,
+              f"{label}: thermo f_wear, f_wear[1..3] = total E, W, impacts")
+        check(rel(last[6], r_fine["v"][0]) < 0.01, f"{label}: rebound vx {last[6]:.5f} vs "
+              f"reference {r_fine['v'][0]:.5f} m/s")
+        check(header == ["tri", "cx_m", "cy_m", "cz_m", "nx", "ny", "nz", "area_m2", "E_shear_J",
+                         "W_m3", "impacts", "rate_m_s", "mass_rate_kg_m2_s"],
+              f"{label}: CSV columns")
+
+
+def check_normal(args):
+    steps = 2000
+    _, (_, _, rows), thermo = run_case(args, [sphere_at(2, 0.0, -1.0)], steps)
+    e_total = sum(r["E_shear_J"] for r in rows)
+    check(e_total < 1e-12, f"normal impact: E_shear = {e_total:.3e} J (< 1e-12 expected)")
+    ratio = thermo[-1][7] / 1.0
+    expected = ref.restitution(GAMMA_N, KN, MASS)
+    check(rel(ratio, expected) < 0.01, f"normal impact: rebound ratio {ratio:.5f} vs analytic "
+          f"e = {expected:.5f} (damped oscillator)")
+    check(sum(r["impacts"] for r in rows) == 1, "normal impact: one impact")
+
+
+def check_conditions(args):
+    g = 9.81
+    settle = RADIUS - MASS * g / KN  # static overlap m g / k_n
+    steps = 10000  # 0.1 ms of rolling or sliding
+    t = steps * DT
+    # Rolling without slip: v_t = v - w R = 0 at the contact, so no shear energy.
+    _, (_, _, roll), _ = run_case(args, [sphere_at(0, 1.0, 0.0, wy=1.0 / RADIUS, z=settle)], steps,
+                                  gravity=g)
+    # Sliding (no spin) under gravity: Coulomb friction mu m g against a slip speed that falls
+    # as v_s(t) = v0 - (1 + m R^2/I) mu g t = v0 - 3.5 mu g t: E = mu m g (v0 t - 1.75 mu g t^2).
+    _, (_, _, slide), _ = run_case(args, [sphere_at(0, 1.0, 0.0, z=settle)], steps, gravity=g)
+    e_roll, e_slide = roll[0]["E_shear_J"], slide[0]["E_shear_J"]
+    e_analytic = MU * MASS * g * (1.0 * t - 1.75 * MU * g * t * t)
+    check(rel(e_slide, e_analytic) < 0.01, f"sliding under gravity: E_shear {e_slide:.6e} J vs "
+          f"analytic mu m g (v0 t - 1.75 mu g t^2) = {e_analytic:.6e} J")
+    check(e_roll < 1e-6 * e_slide, f"rolling without slip: E_shear {e_roll:.3e} J "
+          f"(< 1e-6 of the sliding case {e_slide:.3e} J)")
+    # Spinning sphere, head-on: friction brakes the spin and drives the centre along F_ct, so
+    # F_ct . v > 0 for most of the contact and eq. 28 drops that slip work (the reference, with
+    # only the first condition, would count it).
+    w_spin = 1000.0
+    r_spin = reference((0.0, 0.0, -1.0), (0.0, w_spin, 0.0), t_end=2000 * DT)
+    _, (_, _, spin), _ = run_case(args, [sphere_at(2, 0.0, -1.0, wy=w_spin)], 2000)
+    e_spin = spin[2]["E_shear_J"]
+    check(r_spin["E_shear"] < 0.1 * r_spin["E_slip_only"],
+          f"spinning head-on impact, reference: eq. 28 E_shear {r_spin['E_shear']:.3e} J, "
+          f"with F_ct . v_t < 0 alone {r_spin['E_slip_only']:.3e} J")
+    check(abs(e_spin - r_spin["E_shear"]) < 0.01 * r_spin["E_slip_only"],
+          f"spinning head-on impact: E_shear {e_spin:.3e} J vs reference {r_spin['E_shear']:.3e} J "
+          f"(F_ct . v < 0 applied; without it {r_spin['E_slip_only']:.3e} J)")
+    # Leaving the wall: the CSV written mid-flight (after the contact) equals the final one.
+    # Bouncing under strong gravity (1e4 m/s2): contacts that begin = impacts.
+    g_bounce = 1.0e4
+    steps_b = 25000  # contact ~14 us, flight 2 * 0.8 m/s / g = 160 us, second contact
+    r_b = reference((0.5, 0.0, -1.0), t_end=steps_b * DT, gravity=g_bounce)
+    workdir, (_, _, bounce), _ = run_case(args, [sphere_at(2, 0.5, -1.0)], steps_b, every=1000,
+                                          gravity=g_bounce)
+    check(bounce[2]["impacts"] == r_b["impacts"] and r_b["impacts"] == 2,
+          f"bouncing sphere: impacts {bounce[2]['impacts']:g}, reference contacts "
+          f"{r_b['impacts']} (2 expected)")
+    _, _, after_first = read_csv(os.path.join(workdir, "wear_%d.csv" % 4000))
+    _, _, later = read_csv(os.path.join(workdir, "wear_%d.csv" % 10000))
+    check(after_first[2]["E_shear_J"] > 0 and after_first[2]["E_shear_J"] == later[2]["E_shear_J"],
+          "particle left the wall: E_shear unchanged in flight "
+          f"({after_first[2]['E_shear_J']:.6e} J at 40 us and 100 us)")
+    check(rel(bounce[2]["E_shear_J"], r_b["E_shear"]) < 0.01,
+          f"bouncing sphere: E_shear {bounce[2]['E_shear_J']:.6e} J vs reference "
+          f"{r_b['E_shear']:.6e} J (two impacts)")
+
+
+def vtk_cell_fields(path):
+    """Cell-data arrays {name: [values]} of a legacy ASCII VTK file (dump mesh/gran/VTK)."""
+    with open(path) as f:
+        words = f.read().split()
+    fields, i = {}, words.index("CELL_DATA") + 1
+    n_cells = int(words[i])
+    while i < len(words):
+        if words[i] == "FIELD":
+            n_arrays, i = int(words[i + 2]), i + 3
+            for _ in range(n_arrays):
+                name, ncomp, ntup = words[i], int(words[i + 1]), int(words[i + 2])
+                fields[name] = [float(w) for w in words[i + 4:i + 4 + ncomp * ntup]]
+                i += 4 + ncomp * ntup
+        else:
+            i += 1
+    return n_cells, fields
+
+
+def check_touched(args):
+    hit = {1: (1.0, -1.0), 4: (2.0, -1.0), 7: (0.5, -1.5)}
+    spheres = [sphere_at(t, vx, vz) for t, (vx, vz) in hit.items()]
+    dump = ("dump dm all mesh/gran/VTK 2000 mesh_*.vtk siem_energy siem_volume siem_impacts "
+            "siem_rate siem_mass_rate wall\n")
+    workdir, (_, _, rows), _ = run_case(args, spheres, 2000, extra=dump)
+    # The stock mesh dump writes the per-triangle fields (one rank: cells in STL order).
+    n_cells, cells = vtk_cell_fields(os.path.join(workdir, "mesh_2000.vtk"))
+    names = {"siem_energy": "E_shear_J", "siem_volume": "W_m3", "siem_impacts": "impacts",
+             "siem_rate": "rate_m_s", "siem_mass_rate": "mass_rate_kg_m2_s"}
+    check(n_cells == 8 and all(n in cells and len(cells[n]) == 8 for n in names),
+          f"dump mesh/gran/VTK wrote {', '.join(sorted(cells))} for 8 triangles")
+    check(all(abs(cells[n][int(r["tri"])] - r[c]) <= 1e-6 * abs(r[c]) for n, c in names.items()
+              if n in cells for r in rows), "VTK cell values = CSV values")
+    for r in rows:
+        tri = int(r["tri"])
+        if tri in hit:
+            check(r["E_shear_J"] > 1e-8 and r["W_m3"] > 0 and r["impacts"] == 1,
+                  f"touched triangle {tri}: E_shear {r['E_shear_J']:.3e} J, 1 impact")
+        else:
+            check(r["E_shear_J"] == 0 and r["W_m3"] == 0 and r["impacts"] == 0,
+                  f"untouched triangle {tri}: E_shear {r['E_shear_J']:g}, impacts {r['impacts']:g}")
+    for tri, (vx, vz) in hit.items():
+        r_ref = reference((vx, 0.0, vz))
+        row = next(r for r in rows if int(r["tri"]) == tri)
+        check(rel(row["E_shear_J"], r_ref["E_shear"]) < 0.01,
+              f"triangle {tri}: E_shear vs reference ({rel(row['E_shear_J'], r_ref['E_shear']):.3%})")
+
+
+def check_window(args):
+    start, steps = 3.0e-5, 10000  # window [30 us, 100 us]
+    roof_z = 0.006  # second mesh: the strip moved up 6 mm (contact from below, normal -z)
+    early = sphere_at(0, 1.0, -1.0)                                # floor, contact 0..14 us
+    late = sphere_at(6, 1.0, -1.0, z=RADIUS + 5.0e-5)              # floor, from 50 us
+    across = sphere_at(4, 2.0, -1.0, z=RADIUS + 2.5e-5)            # floor, 25..39 us
+    cx, cy = CENTROIDS[3]
+    up = (cx, cy, roof_z - RADIUS - 4.0e-5, 1.5, 0.0, 1.0, 0.0, 0.0, 0.0)  # roof, from 40 us
+    workdir = tempfile.mkdtemp(prefix="wear_siem_window_")
+    write_data(os.path.join(workdir, "data.lmp"), [early, late, across, up])
+    script = setup_lines().replace(
+        "mesh n_meshes 1 meshes wall",
+        f"mesh n_meshes 2 meshes wall roof") .replace(
+        f"fix wg all wall/gran", f"fix roof all mesh/surface file {MESH} type 1 move 0 0 {roof_z!r}\n"
+        "fix wg all wall/gran")
+    script += (f"fix wear all wear/siem mesh wall roof flow_pressure {FLOW_PRESSURE!r} start "
+               f"{start!r} file wear_*.csv every {steps}\n" + TAIL.format(thermo=1000, steps=steps))
+    run_erodem(args, workdir, script)
+    meta_f, _, floor = read_csv(os.path.join(workdir, "wear_%d_wall.csv" % steps))
+    meta_r, _, roof = read_csv(os.path.join(workdir, "wear_%d_roof.csv" % steps))
+    floor, roof = by_tri(floor), by_tri(roof)
+    check(meta_f["mesh"] == "wall" and meta_r["mesh"] == "roof", "one CSV per mesh, named by id")
+    check(float(meta_f["window_start_s"]) == start and
+          rel(float(meta_f["window_end_s"]), steps * DT) < 1e-9, "window [start, t] in the header")
+    check(floor[0]["E_shear_J"] == 0 and floor[0]["impacts"] == 0,
+          "impact before start: nothing counted")
+    r_late = reference((1.0, 0.0, -1.0), t_end=steps * DT, z0=RADIUS + 5.0e-5)
+    check(rel(floor[6]["E_shear_J"], r_late["E_shear"]) < 0.01 and floor[6]["impacts"] == 1,
+          f"impact after start: E_shear {floor[6]['E_shear_J']:.6e} J vs reference "
+          f"{r_late['E_shear']:.6e} J, 1 impact")
+    r_across = reference((2.0, 0.0, -1.0), t_end=steps * DT, z0=RADIUS + 2.5e-5, t_start=start)
+    r_across_all = reference((2.0, 0.0, -1.0), t_end=steps * DT, z0=RADIUS + 2.5e-5)
+    check(rel(floor[4]["E_shear_J"], r_across["E_shear"]) < 0.01 and floor[4]["impacts"] == 0 and
+          r_across["E_shear"] < 0.9 * r_across_all["E_shear"],
+          f"contact under way at start: E_shear {floor[4]['E_shear_J']:.6e} J vs reference after "
+          f"start {r_across['E_shear']:.6e} J (whole contact {r_across_all['E_shear']:.6e}), "
+          "no impact")
+    r_up = reference((1.5, 0.0, -1.0), t_end=steps * DT, z0=RADIUS + 4.0e-5)  # mirror image
+    check(rel(roof[3]["E_shear_J"], r_up["E_shear"]) < 0.01 and roof[3]["impacts"] == 1 and
+          sum(r["impacts"] for r in roof.values()) == 1,
+          f"second mesh (roof): E_shear {roof[3]['E_shear_J']:.6e} J vs reference "
+          f"{r_up['E_shear']:.6e} J")
+    window = steps * DT - start
+    row = floor[6]
+    check(rel(row["rate_m_s"], row["W_m3"] / (row["area_m2"] * window)) < 1e-8,
+          "rate_m_s = W/(area (t - start))")
+    check(meta_f["wall_density_kg_m3"] == "nan" and row["mass_rate_kg_m2_s"] != row["mass_rate_kg_m2_s"],
+          "no wall_density: mass rate nan")
+    total = sum(r["E_shear_J"] for r in floor.values()) + sum(r["E_shear_J"] for r in roof.values())
+    last = thermo_rows(workdir)[-1]
+    check(rel(last[3], total) < 1e-9 and last[5] == 2, "thermo totals over both meshes")
+
+
+def row_of_impacts():
+    """One sphere per triangle with different velocities, plus one on rank 0's side of x = 0
+    hitting triangle 4 (centroid x > 0, owned by rank 1): a contact on a ghost triangle."""
+    spheres = [sphere_at(t, 0.5 + 0.25 * t, -1.0 - 0.1 * t, wy=50.0 * t) for t in range(8)]
+    spheres.append((-0.002, -0.004, RADIUS + 3 * GAP, 1.5, 0.3, -1.2, 0.0, 0.0, 0.0))
+    return spheres
+
+
+def by_tri(rows):
+    return {int(r["tri"]): r for r in rows}
+
+
+def check_mpi(args):
+    spheres = row_of_impacts()
+    _, (_, _, one), t1 = run_case(args, spheres, 2000)
+    workdir, (_, _, two), t2 = run_case(args, spheres, 2000, procs=2)
+    with open(os.path.join(workdir, "log.case")) as f:
+        log = f.read()
+    check("2 by 1 by 1 MPI processor grid" in log, "2-rank run has a 2 x 1 x 1 grid")
+    a, b = by_tri(one), by_tri(two)
+    check(sorted(a) == list(range(8)) and sorted(b) == list(range(8)),
+          "both runs list triangles 0..7 once")
+    for tri in range(8):
+        check(rel(b[tri]["E_shear_J"], a[tri]["E_shear_J"]) < 1e-9 and
+              b[tri]["impacts"] == a[tri]["impacts"],
+              f"triangle {tri}: E_shear 1 rank {a[tri]['E_shear_J']:.9e}, 2 ranks "
+              f"{b[tri]['E_shear_J']:.9e} J; impacts {a[tri]['impacts']:g}/{b[tri]['impacts']:g}")
+    check(a[4]["impacts"] == 2, "triangle 4 got both of its impacts (one via the ghost copy)")
+    check(rel(t2[-1][3], t1[-1][3]) < 1e-9 and t2[-1][5] == t1[-1][5] == 9,
+          "thermo totals equal on 1 and 2 ranks, 9 impacts")
+
+
+def check_restart(args):
+    spheres = row_of_impacts()
+    steps, split = 2000, 700  # at step 700 the spheres are in contact
+    _, (_, _, straight), _ = run_case(args, spheres, steps, every=100)
+    workdir = tempfile.mkdtemp(prefix="wear_siem_restart_")
+    write_data(os.path.join(workdir, "data.lmp"), spheres)
+    first = (setup_lines() + WEAR_FIX.format(every=100) + TAIL.format(thermo=100, steps=split)
+             + "write_restart mid.restart\n")
+    run_erodem(args, workdir, first)
+    _, _, at_split = read_csv(os.path.join(workdir, "wear_%d.csv" % split))
+    check(any(0 < r["E_shear_J"] for r in at_split), "restart: wear accumulated before the split")
+    second = ("atom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
+              "communicate single vel yes\nunits si\nread_restart mid.restart\n"
+              "neighbor 0.0005 bin\nneigh_modify delay 0\n" + contact_lines()
+              + WEAR_FIX.format(every=100) + TAIL.format(thermo=100, steps=steps - split))
+    proc = run_erodem(args, workdir, second)
+    check("Resetting global state of Fix wear Style wear/siem" in proc.stdout,
+          "restart: fix wear/siem read its restart data")
+    a = by_tri(straight)
+    b = by_tri(read_csv(os.path.join(workdir, "wear_%d.csv" % steps))[2])
+    for tri in range(8):
+        check(rel(b[tri]["E_shear_J"], a[tri]["E_shear_J"]) < 1e-9 and
+              b[tri]["impacts"] == a[tri]["impacts"],
+              f"triangle {tri}: E_shear straight {a[tri]['E_shear_J']:.9e}, restarted "
+              f"{b[tri]['E_shear_J']:.9e} J; impacts {a[tri]['impacts']:g}/{b[tri]['impacts']:g}")
+
+
+def check_errors(args):
+    base = setup_lines()
+    cases = [
+        ("unknown mesh id", "fix wear all wear/siem mesh nosuch flow_pressure 1e9\n",
+         "mesh 'nosuch' not found"),
+        ("missing flow_pressure", "fix wear all wear/siem mesh wall k 4\n",
+         "keyword 'flow_pressure' is required"),
+        ("negative flow_pressure", "fix wear all wear/siem mesh wall flow_pressure -5\n",
+         "flow_pressure must be > 0 Pa, got '-5'"),
+        ("zero flow_pressure", "fix wear all wear/siem mesh wall flow_pressure 0\n",
+         "flow_pressure must be > 0 Pa, got '0'"),
+        ("flow_pressure not a number", "fix wear all wear/siem mesh wall flow_pressure abc\n",
+         "flow_pressure expects a number"),
+        ("mesh not used by wall/gran",
+         f"fix inlet all mesh/surface file {MESH} type 1 move 0 0 0.005\n"
+         "fix wear all wear/siem mesh inlet flow_pressure 1e9\n",
+         "mesh 'inlet' is not a wall mesh"),
+        ("not a mesh fix", "fix wear all wear/siem mesh grav flow_pressure 1e9\n",
+         "'grav' is a fix gravity, not a fix mesh/surface"),
+        ("unknown keyword", "fix wear all wear/siem mesh wall flow_pressure 1e9 colour red\n",
+         "unknown keyword 'colour'; allowed after the mesh list: flow_pressure, k, start, "
+         "wall_density, file"),
+        ("file without every", "fix wear all wear/siem mesh wall flow_pressure 1e9 file a.csv\n",
+         "'file' takes 'PATH every N'"),
+        ("no mesh", "fix wear all wear/siem flow_pressure 1e9\n", "expected 'mesh MESHID"),
+        ("two fixes on one mesh", "fix wear all wear/siem mesh wall flow_pressure 1e9\n"
+         "fix wear2 all wear/siem mesh wall flow_pressure 1e9\n", "mesh 'wall' already has a fix wear/siem"),
+    ]
+    for label, line, expected in cases:
+        workdir = tempfile.mkdtemp(prefix="wear_siem_err_")
+        write_data(os.path.join(workdir, "data.lmp"), [sphere_at(0, 1.0, -1.0)])
+        proc = run_erodem(args, workdir, base + line + "run 0\n", expect_fail=True)
+        out = proc.stdout + proc.stderr
+        errors = [l for l in out.splitlines() if l.startswith("ERROR")]
+        check(proc.returncode != 0 and len(errors) == 1 and "fix wear/siem: " + expected in errors[0]
+              and "Segmentation" not in out and "signal" not in out.lower(),
+              f"{label}: {errors[0] if errors else 'no ERROR line'}")
+
+
+CHECKS = {"oblique": check_oblique, "normal": check_normal, "conditions": check_conditions,
+          "touched": check_touched, "window": check_window, "mpi": check_mpi, "restart": check_restart,
+          "errors": check_errors}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("check", choices=sorted(CHECKS))
+    parser.add_argument("--erodem", required=True)
+    parser.add_argument("--mpirun", default="mpirun")
+    args = parser.parse_args()
+    CHECKS[args.check](args)
+    if failures:
+        sys.exit("%d check(s) failed" % len(failures))
+
+
+if __name__ == "__main__":
+    main()
