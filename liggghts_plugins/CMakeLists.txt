@@ -24,12 +24,13 @@ add_custom_command(
 add_custom_target(erodem_model_styles DEPENDS ${ERODEM_MODEL_STYLE_HEADERS})
 
 # --- plugin library --------------------------------------------------------------------------------
-# Every style is a <kind>_<name>.{h,cpp} pair in this directory; adding one needs no edit here.
-file(GLOB ERODEM_STYLE_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/fix_*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/mesh_module_*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/compute_*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/pair_*.cpp)
+# Every style is a <kind>_<name>.{h,cpp} pair (plus any helper sources) in this directory: all
+# *.cpp except the executable's main go into the library, so adding a style needs no edit here.
+file(GLOB ERODEM_STYLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM ERODEM_STYLE_SOURCES
+     ${CMAKE_CURRENT_SOURCE_DIR}/erodem_main.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/style_registry.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/erodem_styles.cpp)
 # Sources that include LIGGGHTS' VTK dump headers (none yet) go here, they need -DLAMMPS_VTK.
 set(ERODEM_VTK_SOURCES)
 
@@ -41,12 +42,8 @@ add_dependencies(erodem_plugins erodem_model_styles)
 target_include_directories(erodem_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(erodem_plugins SYSTEM PUBLIC ${ERODEM_GENERATED_DIR} ${LIGGGHTS_INCLUDE_DIR})
 target_link_libraries(erodem_plugins PUBLIC ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
-# Styles that use the frozen field and the physics correlations (coupling/).
-foreach(dep erodem_field erodem_physics)
-  if(TARGET ${dep})
-    target_link_libraries(erodem_plugins PUBLIC ${dep})
-  endif()
-endforeach()
+# Styles use the frozen field and the physics correlations (coupling/).
+target_link_libraries(erodem_plugins PUBLIC erodem_field erodem_physics)
 target_compile_options(erodem_plugins PRIVATE -Wall -Wextra)
 if(ERODEM_VTK_SOURCES)
   set_source_files_properties(${ERODEM_VTK_SOURCES} PROPERTIES COMPILE_DEFINITIONS LAMMPS_VTK)

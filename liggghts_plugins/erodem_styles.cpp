@@ -3,12 +3,15 @@
 // line here. The summary is what `erodem -h` lists; each style has a doc page in docs/.
 #include "style_registry.h"
 
+#include "fix_cfd_frozen.h"
 #include "fix_wear_siem.h"
 
 namespace erodem::plugins {
 
 const std::vector<StyleEntry>& plugin_styles() {
   static const std::vector<StyleEntry> table = {
+      fix_style<FixCfdFrozen>("cfd/frozen", "gas drag, lift, Magnus, buoyancy, torque from field.h5 "
+                                            "(docs/fix_cfd_frozen.md)"),
       fix_style<FixWearSiem>("wear/siem", "SIEM shear-impact-energy wear per triangle of mesh walls "
                                           "(docs/fix_wear_siem.md)"),
   };
