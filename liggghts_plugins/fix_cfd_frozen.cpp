@@ -263,7 +263,13 @@ void FixCfdFrozen::log_settings() const {
   if (logfile) std::fputs(text.c_str(), logfile);
 }
 
-void FixCfdFrozen::setup(int vflag) { post_force(vflag); }
+// Forces exist from step 0 on (as for fix addforce); the setup pass is not a time step, so it is
+// not counted in the particle-steps outside.
+void FixCfdFrozen::setup(int vflag) {
+  in_setup_ = true;
+  post_force(vflag);
+  in_setup_ = false;
+}
 
 void FixCfdFrozen::post_force(int) {
   namespace ph = erodem::physics;
@@ -337,7 +343,7 @@ void FixCfdFrozen::post_force(int) {
     if (outside) {
       out[kOutside] = 1.0;
       local_[kNowOutside] += 1.0;
-      local_[kStepsOutside] += 1.0;
+      if (!in_setup_) local_[kStepsOutside] += 1.0;
     }
   }
 }

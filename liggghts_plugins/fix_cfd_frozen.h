@@ -84,6 +84,7 @@ class FixCfdFrozen : public LAMMPS_NS::Fix {
   std::array<double, kOutputs> local_{};
   std::array<double, kOutputs> global_{};
   bool reduced_ = false;
+  bool in_setup_ = false;
   double steps_outside_total_ = 0;  // particle-steps outside the gas mesh since the fix was defined
 };
 

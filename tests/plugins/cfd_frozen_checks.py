@@ -6,8 +6,8 @@ LIGGGHTS input, runs erodem and compares the particle's motion with a solution c
 the correlations written out again in this file (not by calling erodem's physics library):
 
   relax_stokes      sphere at rest in uniform gas, Re < 1: v(t) = U (1 - exp(-t/tau)),
-                    tau = rho_p d^2 / (18 mu) (Stokes 1851); also the per-particle and total drag
-                    output equals 3 pi mu d (U - v).
+                    tau = rho_p d^2 / (18 mu) (Stokes 1851); also the total drag output equals
+                    3 pi mu d (U - v), and the per-atom output (dump custom f_ID[..]) the total.
   relax_schiller    same at Re ~ 70 with drag schiller_naumann: RK4 solution of
                     dv/dt = 3/4 rho_f/rho_p C_D(Re)/d |U - v| (U - v),
                     C_D = 24/Re (1 + 0.15 Re^0.687) (Schiller & Naumann 1933).
@@ -16,8 +16,16 @@ the correlations written out again in this file (not by calling erodem's physics
                     (24/Re for Re <= 1, (0.63 + 4.8/sqrt Re)^2 above; Dallavalle 1948).
   outside           particle outside the gas mesh: sees still gas (documented wall state), so its
                     velocity decays as v0 exp(-t/tau); the fix counts it (f_ID[7], f_ID[8]).
+  shear_lift        step-0 lift on a particle at rest in simple shear: Saffman-Mei formula
+                    (Saffman 1965, Mei 1992) written out here, pointing towards the faster gas.
+  magnus            step-0 lift on a spinning particle moving through still gas: Oesterle & Bui
+                    Dinh (1998) written out here, along omega x v.
+  spin_decay        spinning particle in still gas, Re_r < 32: omega0 exp(-60 mu t / (rho_p d^2))
+                    (Rubinow & Keller 1961 torque -pi mu d^3 omega, sphere inertia m d^2/10).
   mpi               a particle dragged across the boundary between 2 ranks follows the same
                     trajectory as on 1 rank (to 1e-10 relative).
+  restart           run N + write_restart + read_restart + run N = run N + run N (1e-12), with
+                    the outside-mesh counter carried over.
   errors            bad input: each error message names the keyword/value/file and what is allowed.
 
 Tolerances: 0.5 % of the velocity scale (issue 3); measured deviations are printed.
@@ -65,6 +73,17 @@ def thermo_table(log_path):
     return {name: [r[i] for r in rows] for i, name in enumerate(header)}
 
 
+def read_dump(path):
+    """[(step, [values of the single atom])] of a LIGGGHTS dump custom file."""
+    out, lines = [], open(path).read().splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("ITEM: TIMESTEP"):
+            step = float(lines[i + 1])
+        elif line.startswith("ITEM: ATOMS"):
+            out.append((step, [float(w) for w in lines[i + 1].split()]))
+    return out
+
+
 def make_field(args, tmp, name, box, cells=(3, 3, 3), u=(0, 0, 0), shear=0.0, extra=()):
     path = os.path.join(tmp, name)
     cmd = [args.make_field, path, "--box"] + [repr(b) for b in box] + ["--cells"] + \
@@ -75,11 +94,19 @@ def make_field(args, tmp, name, box, cells=(3, 3, 3), u=(0, 0, 0), shear=0.0, ex
 
 
 def input_script(box, boundary, atom_xyz, d, rho_p, dt, steps, every, fix_line, vel=(0, 0, 0),
-                 gravity=None, thermo="step time v_x v_vx v_vy v_vz f_cfd[1] f_cfd[7] f_cfd[8]"):
-    lines = [
-        "atom_style granular", "atom_modify map array", "boundary %s" % boundary, "newton off",
-        "communicate single vel yes", "units si",
-        "region box block %r %r %r %r %r %r units box" % tuple(box), "create_box 1 box",
+                 gravity=None, thermo="step time v_x v_vx v_vy v_vz f_cfd[1] f_cfd[7] f_cfd[8]",
+                 omega=None, extra=(), read_restart=None, write_restart=None, runs=1):
+    """A one-particle LIGGGHTS input; with read_restart the particle comes from that file."""
+    if read_restart:
+        lines = ["atom_modify map array", "read_restart %s" % read_restart, "newton off"]
+    else:
+        lines = [
+            "atom_style granular", "atom_modify map array", "boundary %s" % boundary,
+            "newton off", "units si",
+            "region box block %r %r %r %r %r %r units box" % tuple(box), "create_box 1 box",
+        ]
+    lines += [
+        "communicate single vel yes",
         # A large skin: one particle, and few bins make neighbour builds cheap.
         "neighbor %r bin" % NEIGHBOR_SKIN, "neigh_modify delay 0",
         "fix m1 all property/global youngsModulus peratomtype 5.e6",
@@ -88,21 +115,28 @@ def input_script(box, boundary, atom_xyz, d, rho_p, dt, steps, every, fix_line, 
         "fix m4 all property/global coefficientFriction peratomtypepair 1 0.5",
         "pair_style gran model hertz tangential history", "pair_coeff * *",
         "timestep %r" % dt,
-        "create_atoms 1 single %r %r %r units box" % tuple(atom_xyz),
-        "set group all density %r diameter %r" % (rho_p, d),
-        "velocity all set %r %r %r units box" % tuple(vel),
     ]
+    if not read_restart:
+        lines += [
+            "create_atoms 1 single %r %r %r units box" % tuple(atom_xyz),
+            "set group all density %r diameter %r" % (rho_p, d),
+            "velocity all set %r %r %r units box" % tuple(vel),
+        ]
+        if omega is not None:
+            lines.append("set atom 1 omegax %r omegay %r omegaz %r" % tuple(omega))
     if gravity is not None:
         lines.append("fix gravi all gravity %r vector 0 0 -1" % gravity)
     lines += [
         fix_line,
         "fix integr all nve/sphere",
         "variable x equal x[1]", "variable vx equal vx[1]", "variable vy equal vy[1]",
-        "variable vz equal vz[1]",
+        "variable vz equal vz[1]", "variable wz equal omegaz[1]",
         "thermo_style custom %s" % thermo,
         "thermo_modify format float %22.15e norm no",
-        "thermo %d" % every, "run %d" % steps,
-    ]
+        "thermo %d" % every,
+    ] + list(extra) + ["run %d" % steps] * runs
+    if write_restart:
+        lines.append("write_restart %s" % write_restart)
     return "\n".join(lines) + "\n"
 
 
@@ -130,9 +164,19 @@ def check_relax_stokes(args, tmp):
                        u=(U, 0, 0))
     script = input_script(box, "p p p", (0.005, 0.005, 0.005), d, rho_p, 1e-4, 3000, 100,
                           "fix cfd all cfd/frozen file %s buoyancy no" % field,
-                          thermo="step time v_vx f_cfd[1] f_cfd[4] f_cfd[7]")
+                          thermo="step time v_vx f_cfd[1] f_cfd[4] f_cfd[7]",
+                          extra=["dump d all custom 500 %s/dump.cfd id vx f_cfd[1] f_cfd[4] "
+                                 "f_cfd[13]" % tmp,
+                                 'dump_modify d format "%d %.15e %.15e %.15e %.15e"'])
     _, log = run_erodem(args, tmp, script, "relax_stokes")
     t = thermo_table(log)
+    # Per-atom output (dump custom f_ID[1], [4], [13]) of the single particle = the global sums.
+    dumped = read_dump(os.path.join(tmp, "dump.cfd"))
+    by_step = dict(zip(t["Step"], t["cfd[1]"]))
+    if len(dumped) != 7 or any(abs(row[2] - by_step[step]) > 1e-12 * abs(by_step[step]) or
+                               row[3] != 0 or row[4] != 0 for step, row in dumped):
+        sys.exit("FAIL relax_stokes: per-atom drag/lift/outside %s vs thermo drag %s"
+                 % (dumped, by_step))
     tau = stokes_tau(rho_p, d)
     worst_v = max(abs(v - U * (1 - math.exp(-s / tau))) / U for s, v in zip(t["Time"], t["vx"]))
     # Drag output vs Stokes drag at the printed velocity (the fix saw the half-step velocity, so
@@ -237,7 +281,7 @@ def check_outside(args, tmp):
     tau = stokes_tau(rho_p, d)
     worst = max(abs(v - v0 * math.exp(-s / tau)) / v0 for s, v in zip(t["Time"], t["vy"]))
     if worst > TOL or max(map(abs, t["vx"])) > 0 or set(t["cfd[7]"]) != {1.0} \
-            or t["cfd[8]"][-1] != steps + 1:
+            or t["cfd[8]"][-1] != steps:
         sys.exit("FAIL outside: vy off exp decay by %.3e v0, vx %s, outside %s, particle-steps %s"
                  % (worst, max(map(abs, t["vx"])), set(t["cfd[7]"]), t["cfd[8]"][-1]))
     print("OK outside: still-gas decay within %.2e v0, counted outside every step (%d particle-steps)"
@@ -302,9 +346,128 @@ def check_errors(args, tmp):
         print("OK error: %s" % errors[0].strip())
 
 
+def saffman_mei_lift(slip, vort, d):
+    """Saffman (1965) lift with Mei's (1992) correction, written out (MODEL.md eqs. 15-19)."""
+    u, w = norm(slip), norm(vort)
+    re = RHO_F * d * u / MU_F
+    beta = d * w / (2 * u)
+    c = ((1 - 0.3314 * math.sqrt(beta)) * math.exp(-re / 10) + 0.3314 * math.sqrt(beta)
+         if re <= 40 else 0.0524 * math.sqrt(beta * re))
+    k = 1.615 * d * d * math.sqrt(RHO_F * MU_F / w) * c
+    return [k * x for x in cross(slip, vort)]
+
+
+def oesterle_dinh_lift(slip, rot, d):
+    """Magnus lift of Oesterle & Bui Dinh (1998), written out (MODEL.md eqs. 20-23)."""
+    re_p = RHO_F * d * norm(slip) / MU_F
+    re_r = RHO_F * d * d * norm(rot) / MU_F
+    c_im = 0.45 + (re_r / re_p - 0.45) * math.exp(-0.05684 * re_r ** 0.4 * re_p ** 0.3)
+    k = math.pi / 8 * RHO_F * d ** 3 * (re_p / re_r) * c_im
+    return [k * x for x in cross(rot, slip)]
+
+
+def norm(a):
+    return math.sqrt(sum(x * x for x in a))
+
+
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def step0_forces(args, tmp, name, field, fix_keywords, vel=(0, 0, 0), omega=None, d=100e-6):
+    """The fix's total force components [drag xyz, lift xyz] on one particle at step 0."""
+    box = (0, 0.01, 0, 0.01, 0, 0.01)
+    script = input_script(box, "p p p", (0.005, 0.005, 0.005), d, 2500.0, 1e-6, 0, 1,
+                          "fix cfd all cfd/frozen file %s %s" % (field, fix_keywords), vel=vel,
+                          omega=omega,
+                          thermo="step f_cfd[1] f_cfd[2] f_cfd[3] f_cfd[4] f_cfd[5] f_cfd[6]")
+    _, log = run_erodem(args, tmp, script, name)
+    t = thermo_table(log)
+    return [t["cfd[%d]" % i][0] for i in range(1, 7)]
+
+
+def check_shear_lift(args, tmp):
+    # Simple shear U = G y e_x, G = 200 1/s: U = 1 m/s at the particle (y = 5 mm), at rest.
+    # A particle lagging the gas in shear is lifted towards the faster gas: +y.
+    d, G = 100e-6, 200.0
+    field = make_field(args, tmp, "shear.h5", (-0.001, -0.001, -0.001, 0.011, 0.011, 0.011),
+                       shear=G)
+    f = step0_forces(args, tmp, "shear_lift", field, "magnus off buoyancy no", d=d)
+    expected = saffman_mei_lift([G * 0.005, 0, 0], [0, 0, -G], d)
+    err = norm([a - b for a, b in zip(f[3:], expected)]) / norm(expected)
+    if f[4] <= 0 or err > TOL:
+        sys.exit("FAIL shear_lift: lift %s N, expected %s N (Saffman-Mei): %.3e" % (f[3:], expected, err))
+    print("OK shear_lift: Saffman-Mei lift %.4e N along +y (towards faster gas), %.2e from the formula"
+          % (f[4], err))
+
+
+def check_magnus(args, tmp):
+    # Still gas; the particle moves along +x at 1 m/s spinning about +z at 1000 rad/s: the Magnus
+    # force points along omega x v = +y.
+    d = 100e-6
+    field = make_field(args, tmp, "still.h5", (-0.001, -0.001, -0.001, 0.011, 0.011, 0.011))
+    f = step0_forces(args, tmp, "magnus", field, "buoyancy no", vel=(1.0, 0, 0),
+                     omega=(0, 0, 1000.0), d=d)
+    expected = oesterle_dinh_lift([-1.0, 0, 0], [0, 0, -1000.0], d)
+    err = norm([a - b for a, b in zip(f[3:], expected)]) / norm(expected)
+    if f[4] <= 0 or err > TOL:
+        sys.exit("FAIL magnus: lift %s N, expected %s N (Oesterle-Dinh): %.3e" % (f[3:], expected, err))
+    print("OK magnus: Magnus lift %.4e N along +y = omega x v, %.2e from the formula" % (f[4], err))
+
+
+def check_spin_decay(args, tmp):
+    # Spinning sphere at rest in still gas, Re_r = rho d^2 omega / mu <= 6.7 (Rubinow & Keller 1961:
+    # T = -pi mu d^3 omega), solid-sphere inertia m d^2/10: omega(t) = omega0 exp(-60 mu t/(rho_p d^2)).
+    d, rho_p, w0 = 100e-6, 2500.0, 1.0e4
+    box = (0, 0.01, 0, 0.01, 0, 0.01)
+    field = make_field(args, tmp, "still.h5", (-0.001, -0.001, -0.001, 0.011, 0.011, 0.011))
+    script = input_script(box, "p p p", (0.005, 0.005, 0.005), d, rho_p, 1e-4, 500, 50,
+                          "fix cfd all cfd/frozen file %s buoyancy no" % field, omega=(0, 0, w0),
+                          thermo="step time v_wz v_vx v_vy")
+    _, log = run_erodem(args, tmp, script, "spin_decay")
+    t = thermo_table(log)
+    rate = 60 * MU_F / (rho_p * d * d)
+    worst = max(abs(w - w0 * math.exp(-rate * s)) / w0 for s, w in zip(t["Time"], t["wz"]))
+    if worst > TOL or t["wz"][-1] > 0.5 * w0 or max(map(abs, t["vx"] + t["vy"])) != 0:
+        sys.exit("FAIL spin_decay: omega off exp(-%.2f t) by %.3e omega0 (final %.1f rad/s)"
+                 % (rate, worst, t["wz"][-1]))
+    print("OK spin_decay: omega(t) within %.2e omega0 of exp(-t 60 mu/(rho_p d^2)), rate %.2f 1/s"
+          % (worst, rate))
+
+
+def check_restart(args, tmp):
+    # `run N` + write_restart + (new process) read_restart + `run N` equals `run N` + `run N` in one
+    # process: the particle starts outside the gas mesh (counted), enters it and is carried by
+    # uniform flow + shear with spin. (Both differ from one `run 2N` by ~1e-7: every run's setup
+    # evaluates the velocity-dependent forces at the full-step velocity, a LIGGGHTS property.)
+    d, rho_p = 100e-6, 2500.0
+    box = (0, 0.02, 0, 0.01, 0, 0.01)
+    field = make_field(args, tmp, "part.h5", (0.006, -0.001, -0.001, 0.021, 0.011, 0.011),
+                       cells=(5, 3, 3), u=(0.05, 0, 0), shear=20.0)
+    n = 500
+    fix = "fix cfd all cfd/frozen file %s buoyancy no" % field
+    common = dict(box=box, boundary="f p p", atom_xyz=(0.004, 0.005, 0.005), d=d, rho_p=rho_p,
+                  dt=1e-4, every=n, fix_line=fix, vel=(0.1, 0, 0), steps=n,
+                  thermo="step v_x v_vx v_vy v_wz f_cfd[4] f_cfd[5] f_cfd[7] f_cfd[8]")
+    _, log_full = run_erodem(args, tmp, input_script(runs=2, **common), "restart_full")
+    restart = os.path.join(tmp, "half.restart")
+    run_erodem(args, tmp, input_script(write_restart=restart, **common), "restart_a")
+    _, log_b = run_erodem(args, tmp, input_script(read_restart=restart, **common), "restart_b")
+    full, second = thermo_table(log_full), thermo_table(log_b)
+    a = [full[k][-1] for k in full]
+    b = [second[k][-1] for k in second]
+    worst = max(abs(x - y) / max(abs(x), 1e-300) for x, y in zip(a, b))
+    if full["Step"][-1] != 2 * n or full["cfd[8]"][-1] <= 0 or full["x"][-1] < 0.006 \
+            or worst > 1e-12:
+        sys.exit("FAIL restart: run N + run N %s vs N + restart + N %s (worst %.3e)" % (a, b, worst))
+    print("OK restart: N + restart + N = N + N steps (%.1e relative); %d particle-steps outside "
+          "before entering the gas" % (worst, full["cfd[8]"][-1]))
+
+
 CHECKS = {"relax_stokes": check_relax_stokes, "relax_schiller": check_relax_schiller,
           "settling": check_settling, "outside": check_outside, "mpi": check_mpi,
-          "errors": check_errors}
+          "errors": check_errors, "shear_lift": check_shear_lift, "magnus": check_magnus,
+          "spin_decay": check_spin_decay, "restart": check_restart}
 
 
 def main():
