@@ -21,3 +21,5 @@ foreach(check relax_stokes relax_schiller settling outside shear_lift magnus spi
                    --make-field $<TARGET_FILE:make_box_field> --mpirun ${MPIEXEC_EXECUTABLE})
   set_tests_properties(plugins_cfd_frozen_${check} PROPERTIES LABELS fast TIMEOUT 120)
 endforeach()
+
+add_subdirectory(wear_siem)  # fix wear/siem
