@@ -184,6 +184,24 @@ class Comparisons(unittest.TestCase):
             np.testing.assert_allclose(cols[f"u{u}_rate_rel"], expect, rtol=1e-9)
             np.testing.assert_allclose(cols[f"u{u}_rate_sem_rel"], 0.2 * expect, rtol=1e-6)
 
+    def test_compare_maps_hold_each_runs_map(self):
+        from erodem_post.compare import compare_maps
+        d = self.cases[45.72][0]
+        post_case(d)
+        out = os.path.join(self.tmp.name, "maps")
+        compare_maps([("raw", [d]), ("csv", [os.path.join(d, "post", "wear_vs_angle.csv")])], out)
+        _, mp = read_csv_table(os.path.join(out, "compare_extrados_maps.csv"))
+        _, ref = read_csv_table(os.path.join(d, "post", "wall_map.csv"))
+        run = np.array(mp["run"])
+        for label in ("raw", "csv"):
+            np.testing.assert_allclose(mp["rate_m_s"][run == label], ref["rate_m_s"], rtol=1e-9)
+            np.testing.assert_allclose(mp["phi_lo_deg"][run == label], ref["phi_lo_deg"])
+        # The zone-1 extrados cells (theta 33-36, |phi| < 15) carry 3 x 2e-10 m/s.
+        cell = (ref["theta_lo_deg"] == 33) & (np.abs(ref["phi_lo_deg"] + 5) <= 6)
+        np.testing.assert_allclose(ref["rate_m_s"][cell], 6e-10, rtol=1e-9)
+        with open(os.path.join(out, "compare_extrados_maps.png"), "rb") as fh:
+            self.assertEqual(fh.read(8), PNG_MAGIC)
+
     def test_compare_rejects_different_bins(self):
         d = self.cases[30.48][0]
         with self.assertRaisesRegex(PostError, "bins differ"):
@@ -221,7 +239,7 @@ class Commands(unittest.TestCase):
 
     def run_tool(self, *args):
         return subprocess.run([os.path.join(self.bin, args[0])] + list(args[1:]),
-                              capture_output=True, text=True, timeout=120)
+                              capture_output=True, text=True, encoding="utf-8", timeout=120)
 
     def test_post_case_and_errors(self):
         case = os.path.join(self.tmp.name, "case")

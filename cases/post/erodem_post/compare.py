@@ -1,5 +1,5 @@
 """erodem-compare: the extrados wear rate of several runs against bend angle on one plot
-(the paper's Figs. 7 and 9a), with a batch-means band (±1 standard error) for every run that has
+(the paper's Figs. 7 and 9a), with a batch-means band (+-1 standard error) for every run that has
 several sub-window wear files. Writes NAME.png, NAME.csv (the curves behind the plot) and
 NAME_peaks.csv (the three largest peaks per run, erodem_post.peaks).
 """
@@ -14,7 +14,7 @@ import numpy as np
 from . import binning, peaks as peakmod, plotting
 from .errors import PostError
 from .post import write_csv
-from .runs import extrados_curve
+from .runs import extrados_curve, wall_map
 
 
 def column_prefix(label):
@@ -79,11 +79,37 @@ def compare(runs, out_dir, name="compare_extrados", bend_json=None,
     return {lbl: (r, s, f) for lbl, r, s, _, f in curves}
 
 
+def compare_maps(runs, out_dir, name="compare_extrados", bend_json=None,
+                 bin_deg=binning.DEFAULT_BIN_DEG, phi_bin_deg=binning.DEFAULT_PHI_BIN_DEG,
+                 title=""):
+    """Wall maps of several runs (Fig. 6): NAME_maps.png and NAME_maps.csv (long format)."""
+    maps = []
+    for label, paths in runs:
+        te, pe, rate = wall_map(paths, bend_json, bin_deg, phi_bin_deg)
+        if maps and (rate.shape != maps[0][3].shape or np.max(np.abs(te - maps[0][1])) > 1e-9):
+            raise PostError(f"run '{label}': its map cells differ from run '{maps[0][0]}'")
+        maps.append((label, te, pe, rate))
+    os.makedirs(out_dir, exist_ok=True)
+    cols = [[], [], [], [], [], []]
+    for label, te, pe, rate in maps:
+        ti, pj = np.meshgrid(np.arange(len(te) - 1), np.arange(len(pe) - 1), indexing="ij")
+        ti, pj = ti.ravel(), pj.ravel()
+        for c, v in zip(cols, ([label] * len(ti), te[ti], te[ti + 1], pe[pj], pe[pj + 1],
+                               rate.ravel())):
+            c.extend(v)
+    write_csv(os.path.join(out_dir, f"{name}_maps.csv"),
+              ["run", "theta_lo_deg", "theta_hi_deg", "phi_lo_deg", "phi_hi_deg", "rate_m_s"],
+              cols, {"phi": "0 = extrados, +-180 = intrados", "rate": "sum W / (sum area * "
+                     "window) per cell; nan = no triangle"})
+    plotting.plot_map_panels(maps, os.path.join(out_dir, f"{name}_maps.png"), title)
+    return maps
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(
         prog="erodem-compare",
         description="Extrados wear rate against bend angle for several runs on one plot, with "
-                    "a ±1 standard-error band (batch means) for runs given several sub-window "
+                    "a +-1 standard-error band (batch means) for runs given several sub-window "
                     "wear files. Writes NAME.png, NAME.csv and NAME_peaks.csv.")
     p.add_argument("--run", nargs="+", action="append", metavar=("LABEL", "PATH"), required=True,
                    help="a run: its label, then a case directory, an erodem-post "
@@ -98,6 +124,11 @@ def main(argv=None):
                    help="compare whole-circumference curves instead of the extrados band")
     p.add_argument("--normalize", action="store_true",
                    help="divide each curve by its maximum (compare shapes of different wear laws)")
+    p.add_argument("--maps", action="store_true",
+                   help="also write the runs' unrolled wall maps on one colour scale "
+                        "(NAME_maps.png/.csv, Fig. 6)")
+    p.add_argument("--phi-bin-deg", type=float, default=binning.DEFAULT_PHI_BIN_DEG,
+                   help="circumferential cell of the maps, deg (default %(default)s)")
     p.add_argument("--out", default=".", help="output directory (default: current)")
     p.add_argument("--name", default="compare_extrados",
                    help="base name of the outputs (default %(default)s)")
@@ -109,6 +140,9 @@ def main(argv=None):
             raise PostError(f"--run {bad[0][0]}: give a label and at least one path")
         res = compare([(r[0], r[1:]) for r in a.run], a.out, a.name, a.bend, a.bin_deg,
                       a.band_deg, "wall" if a.wall else "extrados", a.title, a.normalize)
+        if a.maps:
+            compare_maps([(r[0], r[1:]) for r in a.run], a.out, a.name, a.bend, a.bin_deg,
+                         a.phi_bin_deg)
     except PostError as e:
         print(f"erodem-compare: error: {e}", file=sys.stderr)
         return 2
@@ -116,7 +150,8 @@ def main(argv=None):
         unit = "(rel)" if a.normalize else "m/s"
         print(f"{label}: " + ("; ".join(f"peak {pk.rank} {pk.x:.1f} deg {pk.value:.4e} {unit}"
                                         for pk in found) or "no peak"))
-    print(f"wrote {os.path.join(a.out, a.name)}.png/.csv/_peaks.csv")
+    print(f"wrote {os.path.join(a.out, a.name)}.png/.csv/_peaks.csv"
+          + (" and _maps.png/.csv" if a.maps else ""))
     return 0
 
 

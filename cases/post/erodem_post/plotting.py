@@ -117,6 +117,32 @@ def plot_wall_map(prof, path, title=""):
     plt.close(fig)
 
 
+def plot_map_panels(maps, path, title=""):
+    """Unrolled wall maps of several runs, one panel each, one colour scale.
+    maps = [(label, theta_edges, phi_edges, rate)]."""
+    top = max([np.nanmax(r) for _, _, _, r in maps if np.any(np.isfinite(r))] or [1.0])
+    fig, axes = plt.subplots(len(maps), 1, figsize=(9, 1.0 + 2.2 * len(maps)), sharex=True,
+                             squeeze=False)
+    cmap = plt.get_cmap("inferno").copy()
+    cmap.set_bad("0.75")
+    for ax, (label, te, pe, rate) in zip(axes[:, 0], maps):
+        mesh = ax.pcolormesh(te, pe, np.ma.masked_invalid(rate.T), cmap=cmap, shading="flat",
+                             vmin=0.0, vmax=top)
+        ax.set_yticks([-180, 0, 180])
+        ax.set_yticklabels(["-180", "0 extr.", "180"], fontsize=8)
+        ax.set_ylabel("phi (deg)", fontsize=9)
+        ax.set_title(label, fontsize=9, loc="left")
+    axes[-1, 0].set_xlabel("bend angle theta (deg), 0 = bend inlet")
+    cb = fig.colorbar(mesh, ax=axes[:, 0].tolist(), pad=0.02)
+    cb.set_label("penetration rate (m/s)")
+    cb.formatter.set_powerlimits((-2, 3))
+    cb.update_ticks()
+    fig.suptitle(title or "wear of the unrolled bend wall (common scale; grey: no triangle)",
+                 fontsize=10)
+    fig.savefig(path, dpi=_DPI)
+    plt.close(fig)
+
+
 def plot_compare(x, runs, bend_angle_deg, path, title="", ylabel="penetration rate (m/s)"):
     """Several runs' extrados curves on one plot; runs = [(label, rate, sem or None, n_windows)]."""
     fig, ax = plt.subplots(figsize=(8, 4.5))

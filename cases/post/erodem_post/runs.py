@@ -78,3 +78,32 @@ def total_rate(paths):
         r = [s.total_volume_rate for s in subs]
         sem = float(np.std(r, ddof=1) / np.sqrt(len(r)))
     return wear.total_volume_rate, sem, wear.wall_density, wear.duration, max(1, len(subs))
+
+
+def wall_map(paths, bend_json=None, bin_deg=binning.DEFAULT_BIN_DEG,
+             phi_bin_deg=binning.DEFAULT_PHI_BIN_DEG):
+    """Unrolled wall map of one run: (theta_edges_deg, phi_edges_deg, rate (n_theta, n_phi)).
+
+    For an erodem-post wear_vs_angle.csv the wall_map.csv beside it is read.
+    """
+    if len(paths) == 1 and os.path.isfile(paths[0]) and _is_post_curve(paths[0]):
+        mpath = os.path.join(os.path.dirname(paths[0]), "wall_map.csv")
+        if not os.path.isfile(mpath):
+            raise PostError(f"{paths[0]}: no wall_map.csv beside it for the map")
+        _, m = read_csv_table(mpath)
+        te = np.unique(np.concatenate([m["theta_lo_deg"], m["theta_hi_deg"]]))
+        pe = np.unique(np.concatenate([m["phi_lo_deg"], m["phi_hi_deg"]]))
+        i = np.searchsorted(te, m["theta_lo_deg"])
+        j = np.searchsorted(pe, m["phi_lo_deg"])
+        rate = np.full((len(te) - 1, len(pe) - 1), np.nan)
+        rate[i, j] = m["rate_m_s"]
+        return te, pe, rate
+    case = len(paths) == 1 and os.path.isdir(paths[0])
+    if case:
+        bend_json = bend_json or os.path.join(paths[0], CASE_BEND)
+    elif not bend_json:
+        raise PostError(f"{paths[0]}: wear files need --bend BEND_JSON")
+    bend = BendGeometry.from_json(bend_json)
+    wear, _ = read_run(case_wear_files(paths[0]) if case else paths, skip_empty_windows=case)
+    prof = binning.profile(wear, bend, (), bin_deg=bin_deg, phi_bin_deg=phi_bin_deg)
+    return prof.map_theta_edges, prof.map_phi_edges, prof.map_rate

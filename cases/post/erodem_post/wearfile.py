@@ -12,7 +12,6 @@ disjoint (summed) or cumulative from one start (the last is the total, differenc
 sub-windows). Sub-windows feed the batch-means uncertainty of the binned curves.
 """
 
-import csv
 import math
 import sys
 from dataclasses import dataclass, field
@@ -72,6 +71,24 @@ def _float(text, what, where, allow_nan=False):
     return x
 
 
+def _columns(rows, idx, names, path):
+    """The used columns as float arrays: one vectorised conversion, and on failure the
+    value-by-value pass that names the bad line and column."""
+    try:
+        table = np.array([[r[i] for i in idx] for _, r in rows], dtype=float).reshape(-1, len(idx))
+        optional = np.array([n in OPTIONAL for n in names])[None, :]
+        good = np.isfinite(table) | (optional & np.isnan(table))
+        if np.all(good):
+            return {n: table[:, k].copy() for k, n in enumerate(names)}
+    except ValueError:
+        pass
+    data = {n: np.empty(len(rows)) for n in names}
+    for j, (lineno, row) in enumerate(rows):
+        for i, n in zip(idx, names):
+            data[n][j] = _float(row[i], n, f"{path}:{lineno}", allow_nan=n in OPTIONAL)
+    return data
+
+
 def read_wear_csv(path):
     """Read one wear CSV; errors name the file, line and column."""
     path = str(path)
@@ -94,10 +111,10 @@ def read_wear_csv(path):
                     meta[k.strip()] = v.strip()
                 continue
             if header is None:
-                header = [h.strip() for h in next(csv.reader([s]))]
+                header = [h.strip() for h in s.split(",")]
                 header_line = lineno
                 continue
-            rows.append((lineno, next(csv.reader([s]))))
+            rows.append((lineno, s.split(",")))   # plain numbers: no quoting in this format
     if header is None:
         raise PostError(f"{path}: no header row (expected: {','.join(COLUMNS)})")
     missing = [c for c in REQUIRED if c not in header]
@@ -120,13 +137,10 @@ def read_wear_csv(path):
 
     col = {name: i for i, name in enumerate(header)}
     used = [c for c in REQUIRED + OPTIONAL if c in col]
-    data = {name: np.empty(len(rows)) for name in used}
-    for j, (lineno, row) in enumerate(rows):
+    for lineno, row in rows:
         if len(row) != len(header):
             raise PostError(f"{path}:{lineno}: {len(row)} fields, the header has {len(header)}")
-        for name in used:
-            data[name][j] = _float(row[col[name]], name, f"{path}:{lineno}",
-                                   allow_nan=name in OPTIONAL)
+    data = _columns(rows, [col[name] for name in used], used, path)
     if len(rows) == 0:
         raise PostError(f"{path}: no triangle rows after the header")
     if np.any(data["area_m2"] <= 0):
