@@ -1,1 +1,19 @@
-# tests/casegen: to be filled in
+# tests/casegen: erodem-case (Python unittest through the build/bin wrapper).
+#   fast: templates and --set validation; coarse meshes of every template and R/D, STL = OpenFOAM
+#         wall, bend.json, the full-size default mesh's cell count and y+; a coarse solve on 1 and
+#         2 ranks (about a minute).
+#   slow: full-size default U-bend and elbow90 solved to convergence on 2 ranks.
+set(_casegen_env
+    "PYTHONPATH=${PROJECT_SOURCE_DIR}/flowfield_export/casegen"
+    "ERODEM_CASE=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/erodem-case"
+    "ERODEM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+function(casegen_test name module label timeout)
+  add_test(NAME ${name} COMMAND ${ERODEM_PYTHON} -m unittest -v ${module}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
+                       ENVIRONMENT "${_casegen_env}")
+endfunction()
+casegen_test(casegen_params test_params fast 120)
+casegen_test(casegen_mesh test_mesh fast 300)
+casegen_test(casegen_solve test_solve fast 400)
+casegen_test(casegen_full_solve test_full_solve slow 3600)

@@ -1,0 +1,91 @@
+"""The stage table of `erodem-case run` and the up-to-date logic.
+
+A stage runs when --force is given or when any of its outputs is missing or older than any of its
+inputs (case.toml and the previous stage's outputs). Every stage ends by writing its summary
+logs/<stage>.json, which is always one of its outputs, so a failed stage never looks done.
+To add a stage (dem, post): write its run function and append one Stage entry to STAGES.
+"""
+import json
+import os
+import time
+from dataclasses import dataclass
+from typing import List
+
+import importlib
+
+from .params import CaseError, load_case
+
+
+@dataclass(frozen=True)
+class Stage:
+    name: str
+    inputs: List[str]      # paths relative to the case directory
+    outputs: List[str]
+    module: str            # erodem_case.<module>.run(case_dir, values, options, printer) -> dict
+    help: str
+
+    def run(self, *args):
+        # imported on use: `erodem-case list/new` stay fast and numpy-free
+        return importlib.import_module(f"{__package__}.{self.module}").run(*args)
+
+
+def summary_path(name):
+    return f"logs/{name}.json"
+
+
+MESH_OUTPUTS = ([f"foam/constant/polyMesh/{f}" for f in ("points", "faces", "owner", "neighbour",
+                                                          "boundary")]
+                + [f"geometry/{s}.stl" for s in ("wall", "inlet", "outlet")]
+                + ["geometry/bend.json", "foam/constant/erodem_bend.json"])
+
+STAGES = [
+    Stage("mesh", ["case.toml"], MESH_OUTPUTS + [summary_path("mesh")], "stage_mesh",
+          "blockMesh O-grid + checkMesh; STL walls and bend.json in geometry/"),
+    Stage("cfd", ["case.toml", summary_path("mesh")], [summary_path("cfd")], "stage_cfd",
+          "simpleFoam (RNG k-epsilon) to the residual target; vorticity"),
+    Stage("export", ["case.toml", summary_path("cfd")], ["field.h5", summary_path("export")],
+          "stage_export", "foam2h5: the solved case -> field.h5"),
+]
+STAGE_NAMES = [s.name for s in STAGES]
+
+
+def _mtime(path):
+    try:
+        return os.stat(path).st_mtime_ns
+    except FileNotFoundError:
+        return None
+
+
+def is_up_to_date(case_dir, stage):
+    ins = [_mtime(os.path.join(case_dir, p)) for p in stage.inputs]
+    outs = [_mtime(os.path.join(case_dir, p)) for p in stage.outputs]
+    if any(t is None for t in outs) or any(t is None for t in ins):
+        return False
+    return min(outs) >= max(ins)
+
+
+def run_stages(case_dir, until=None, force=False, options=None, printer=print):
+    case_toml = os.path.join(case_dir, "case.toml")
+    if not os.path.isfile(case_toml):
+        raise CaseError(f"{case_dir} is not a case directory (no case.toml); "
+                        f"create one with `erodem-case new TEMPLATE {case_dir}`")
+    values = load_case(case_toml)
+    if until is not None and until not in STAGE_NAMES:
+        raise CaseError(f"--until {until}: unknown stage; stages: {', '.join(STAGE_NAMES)}")
+    os.makedirs(os.path.join(case_dir, "logs"), exist_ok=True)
+    t_all = time.time()
+    for stage in STAGES:
+        if not force and is_up_to_date(case_dir, stage):
+            printer(f"[{stage.name}] up to date, skipped")
+        else:
+            printer(f"[{stage.name}] {stage.help}")
+            t0 = time.time()
+            summary = stage.run(case_dir, values, options or {}, printer)
+            summary["elapsed_s"] = round(time.time() - t0, 2)
+            with open(os.path.join(case_dir, summary_path(stage.name)), "w") as f:
+                json.dump(summary, f, indent=2)
+                f.write("\n")
+            printer(f"[{stage.name}] done in {summary['elapsed_s']:.1f} s")
+        if stage.name == until:
+            break
+    printer(f"all requested stages done ({time.time() - t_all:.1f} s)")
