@@ -15,12 +15,14 @@ spring-dashpot + Coulomb law integrated on its own at a 10x finer step), analyti
              gives the analytic Coulomb work; a spinning sphere hitting head-on gets friction but
              no E_shear (F_ct . v > 0); after a particle leaves the wall E_shear stays; a sphere
              bouncing twice counts 2 impacts.
-  touched    several spheres on chosen triangles: E_shear, W and impacts nonzero exactly on them.
+  touched    several spheres on chosen triangles: E_shear, W and impacts nonzero exactly on them;
+             dump mesh/gran/VTK writes the siem_* fields with the CSV values.
   window     `start`: impacts before it count nothing, one under way at it counts its remaining
              shear energy but no impact; rate over [start, t]; two meshes in one fix (floor and
              roof), one CSV each, thermo totals over both.
   mpi        a row of impacts, mesh across the 2-rank boundary (one contact on a ghost triangle):
-             per-triangle E_shear equal on 1 and 2 ranks within 1e-9, impacts identical.
+             per-triangle E_shear equal on 1 and 2 ranks within 1e-9, impacts identical; the
+             2-rank mesh dump holds every triangle once.
   restart    run split by write_restart/read_restart (contact under way at the split) equals the
              straight run per triangle within 1e-9 (E_shear) and exactly (impacts).
   errors     bad input: unknown mesh, missing/negative flow_pressure, mesh not used by wall/gran,
@@ -418,8 +420,15 @@ def by_tri(rows):
 
 def check_mpi(args):
     spheres = row_of_impacts()
+    dump = "dump dm all mesh/gran/VTK 2000 mesh_*.vtk siem_energy siem_impacts wall\n"
     _, (_, _, one), t1 = run_case(args, spheres, 2000)
-    workdir, (_, _, two), t2 = run_case(args, spheres, 2000, procs=2)
+    workdir, (_, _, two), t2 = run_case(args, spheres, 2000, procs=2, extra=dump)
+    n_cells, cells = vtk_cell_fields(os.path.join(workdir, "mesh_2000.vtk"))
+    check(n_cells == 8 and all(abs(a - b) <= 1e-8 * b for a, b in
+                               zip(sorted(cells["siem_energy"]), sorted(r["E_shear_J"] for r in two)))
+          and
+          sorted(cells["siem_impacts"]) == sorted(r["impacts"] for r in two),
+          "2 ranks: mesh dump holds each triangle once (owned copies) with the CSV values")
     with open(os.path.join(workdir, "log.case")) as f:
         log = f.read()
     check("2 by 1 by 1 MPI processor grid" in log, "2-rank run has a 2 x 1 x 1 grid")
