@@ -13,12 +13,9 @@
 //
 // Global scalar: total E_shear [J]. Global vector (3): total E_shear [J], total W [m3], total
 // impacts, summed over all named meshes. Intensive (not divided by the atom count).
-#ifdef FIX_CLASS
-// Registered at run time by erodem (erodem_styles.cpp), not through style_fix.h.
-#else
-
-#ifndef ERODEM_FIX_WEAR_SIEM_H
-#define ERODEM_FIX_WEAR_SIEM_H
+//
+// Registered at run time by erodem (erodem_styles.cpp), not through LIGGGHTS' style_fix.h.
+#pragma once
 
 #include <string>
 #include <vector>
@@ -69,6 +66,3 @@ class FixWearSiem : public LAMMPS_NS::Fix {
 };
 
 }  // namespace erodem::plugins
-
-#endif
-#endif

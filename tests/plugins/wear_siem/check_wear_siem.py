@@ -11,10 +11,10 @@ spring-dashpot + Coulomb law integrated on its own at a 10x finer step), analyti
   oblique    E_shear of one oblique impact (sticking and gross-sliding cases) vs the reference, 1 %;
              W = E_shear/(k p) in the CSV and thermo; impacts = 1.
   normal     head-on impact: E_shear < 1e-12 J; rebound ratio = analytic e(gamma_n) within 1 %.
-  conditions eq. 28's conditions: rolling without slip gives E_shear ~ 0 while sliding under gravity
-             gives the analytic Coulomb work; a spinning sphere hitting head-on gets friction but
-             no E_shear (F_ct . v > 0); after a particle leaves the wall E_shear stays; a sphere
-             bouncing twice counts 2 impacts.
+  conditions eq. 28's conditions: rolling without slip gives E_shear ~ 0 while sliding under
+             gravity gives the analytic Coulomb work; a spinning sphere hitting head-on slips, but
+             F_ct . v > 0 drops ~99 % of that slip work (as in the reference); after a particle
+             leaves the wall E_shear stays; a sphere bouncing twice counts 2 impacts.
   touched    several spheres on chosen triangles: E_shear, W and impacts nonzero exactly on them;
              dump mesh/gran/VTK writes the siem_* fields with the CSV values.
   window     `start`: impacts before it count nothing, one under way at it counts its remaining
@@ -25,6 +25,8 @@ spring-dashpot + Coulomb law integrated on its own at a 10x finer step), analyti
              2-rank mesh dump holds every triangle once.
   restart    run split by write_restart/read_restart (contact under way at the split) equals the
              straight run per triangle within 1e-9 (E_shear) and exactly (impacts).
+  lifecycle  `unfix` of the fix between runs and defining it again (also replacing it by ID):
+             no crash, the wall keeps working, accumulation restarts from zero.
   errors     bad input: unknown mesh, missing/negative flow_pressure, mesh not used by wall/gran,
              unknown keyword: one clear error line each, no crash.
 """
@@ -472,6 +474,30 @@ def check_restart(args):
               f"{b[tri]['E_shear_J']:.9e} J; impacts {a[tri]['impacts']:g}/{b[tri]['impacts']:g}")
 
 
+def check_lifecycle(args):
+    # Sphere 1 hits triangle 0 at once; sphere 2 (triangle 6) only after 60 us.
+    spheres = [sphere_at(0, 1.0, -1.0), sphere_at(6, 1.0, -1.0, z=RADIUS + 6.0e-5)]
+    workdir = tempfile.mkdtemp(prefix="wear_siem_life_")
+    write_data(os.path.join(workdir, "data.lmp"), spheres)
+    wear = WEAR_FIX.format(every=1000)
+    script = (setup_lines() + wear + TAIL.format(thermo=1000, steps=2000)
+              + "thermo_style custom step time\nunfix wear\nrun 1000\n" + wear + "run 1000\n"
+              + wear + "run 6000\n")
+    proc = run_erodem(args, workdir, script)
+    check("Loop time" in proc.stdout and proc.stdout.count("Loop time") == 4,
+          "four runs around unfix / re-definition / replacement completed")
+    _, _, first = read_csv(os.path.join(workdir, "wear_2000.csv"))
+    _, _, last = read_csv(os.path.join(workdir, "wear_10000.csv"))
+    first, last = by_tri(first), by_tri(last)
+    r_late = reference((1.0, 0.0, -1.0), t_end=1.0e-4, z0=RADIUS + 6.0e-5)
+    check(first[0]["E_shear_J"] > 0 and first[6]["impacts"] == 0,
+          "before unfix: triangle 0 worn")
+    check(last[0]["E_shear_J"] == 0 and last[0]["impacts"] == 0 and
+          rel(last[6]["E_shear_J"], r_late["E_shear"]) < 0.01 and last[6]["impacts"] == 1,
+          f"after re-definition: only the later impact ({last[6]['E_shear_J']:.6e} J vs reference "
+          f"{r_late['E_shear']:.6e} J), earlier wear gone with the old fix")
+
+
 def check_errors(args):
     base = setup_lines()
     cases = [
@@ -512,7 +538,8 @@ def check_errors(args):
 
 
 CHECKS = {"oblique": check_oblique, "normal": check_normal, "conditions": check_conditions,
-          "touched": check_touched, "window": check_window, "mpi": check_mpi, "restart": check_restart,
+          "touched": check_touched, "window": check_window, "mpi": check_mpi,
+          "restart": check_restart, "lifecycle": check_lifecycle,
           "errors": check_errors}
 
 
