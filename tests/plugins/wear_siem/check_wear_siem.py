@@ -34,6 +34,7 @@ import argparse
 import csv
 import math
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -68,6 +69,13 @@ CENTROIDS = [(-0.025 + 0.01 * (i // 2) + (0.00667 if i % 2 == 0 else 0.00333),
               -0.00167 if i % 2 == 0 else 0.00167) for i in range(8)]
 
 failures = []
+workdirs = []  # removed at the end unless a check failed
+
+
+def new_workdir(prefix):
+    path = tempfile.mkdtemp(prefix=prefix)
+    workdirs.append(path)
+    return path
 
 
 def check(ok, message):
@@ -191,7 +199,7 @@ def read_csv(path):
 def run_case(args, spheres, steps, every=None, procs=1, gravity=0.0, mu=MU, thermo=100, extra=""):
     """Runs a fresh case; returns (workdir, final CSV (meta, header, rows), thermo rows)."""
     every = every or steps
-    workdir = tempfile.mkdtemp(prefix="wear_siem_")
+    workdir = new_workdir("wear_siem_")
     write_data(os.path.join(workdir, "data.lmp"), spheres)
     script = (setup_lines(procs, gravity, mu) + WEAR_FIX.format(every=every) + extra
               + TAIL.format(thermo=thermo, steps=steps))
@@ -363,7 +371,7 @@ def check_window(args):
     across = sphere_at(4, 2.0, -1.0, z=RADIUS + 2.5e-5)            # floor, 25..39 us
     cx, cy = CENTROIDS[3]
     up = (cx, cy, roof_z - RADIUS - 4.0e-5, 1.5, 0.0, 1.0, 0.0, 0.0, 0.0)  # roof, from 40 us
-    workdir = tempfile.mkdtemp(prefix="wear_siem_window_")
+    workdir = new_workdir("wear_siem_window_")
     write_data(os.path.join(workdir, "data.lmp"), [early, late, across, up])
     script = setup_lines().replace(
         "mesh n_meshes 1 meshes wall",
@@ -451,7 +459,7 @@ def check_restart(args):
     spheres = row_of_impacts()
     steps, split = 2000, 700  # at step 700 the spheres are in contact
     _, (_, _, straight), _ = run_case(args, spheres, steps, every=100)
-    workdir = tempfile.mkdtemp(prefix="wear_siem_restart_")
+    workdir = new_workdir("wear_siem_restart_")
     write_data(os.path.join(workdir, "data.lmp"), spheres)
     first = (setup_lines() + WEAR_FIX.format(every=100) + TAIL.format(thermo=100, steps=split)
              + "write_restart mid.restart\n")
@@ -477,7 +485,7 @@ def check_restart(args):
 def check_lifecycle(args):
     # Sphere 1 hits triangle 0 at once; sphere 2 (triangle 6) only after 60 us.
     spheres = [sphere_at(0, 1.0, -1.0), sphere_at(6, 1.0, -1.0, z=RADIUS + 6.0e-5)]
-    workdir = tempfile.mkdtemp(prefix="wear_siem_life_")
+    workdir = new_workdir("wear_siem_life_")
     write_data(os.path.join(workdir, "data.lmp"), spheres)
     wear = WEAR_FIX.format(every=1000)
     script = (setup_lines() + wear + TAIL.format(thermo=1000, steps=2000)
@@ -527,7 +535,7 @@ def check_errors(args):
          "fix wear2 all wear/siem mesh wall flow_pressure 1e9\n", "mesh 'wall' already has a fix wear/siem"),
     ]
     for label, line, expected in cases:
-        workdir = tempfile.mkdtemp(prefix="wear_siem_err_")
+        workdir = new_workdir("wear_siem_err_")
         write_data(os.path.join(workdir, "data.lmp"), [sphere_at(0, 1.0, -1.0)])
         proc = run_erodem(args, workdir, base + line + "run 0\n", expect_fail=True)
         out = proc.stdout + proc.stderr
@@ -551,7 +559,9 @@ def main():
     args = parser.parse_args()
     CHECKS[args.check](args)
     if failures:
-        sys.exit("%d check(s) failed" % len(failures))
+        sys.exit("%d check(s) failed; run directories kept: %s" % (len(failures), " ".join(workdirs)))
+    for path in workdirs:
+        shutil.rmtree(path, ignore_errors=True)
 
 
 if __name__ == "__main__":
