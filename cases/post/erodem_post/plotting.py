@@ -143,6 +143,28 @@ def plot_map_panels(maps, path, title=""):
     plt.close(fig)
 
 
+def plot_sector_speed(x, curves, bend_angle_deg, path, title=""):
+    """Mean particle speed per sector; curves = [(label, mean, std, count)]."""
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    _shade_zones(ax, bend_angle_deg)
+    for k, (label, mean, std, cnt) in enumerate(curves):
+        color = f"C{k % 10}"
+        ax.plot(x, mean, "o-", ms=3, label=label, color=color, lw=1.2)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            sem = np.where(cnt > 1, std / np.sqrt(np.maximum(cnt, 1)), np.nan)
+        ax.fill_between(x, mean - sem, mean + sem, alpha=0.2, color=color, lw=0)
+    ax.set_xlim(0.0, bend_angle_deg)
+    ax.set_xlabel("bend angle theta (deg), 0 = bend inlet")
+    ax.set_ylabel("mean particle speed (m/s)")
+    ax.set_title(title or "mean particle speed per sector (band: ±1 s.e. of the samples)",
+                 fontsize=10)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=3)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=_DPI)
+    plt.close(fig)
+
+
 def plot_compare(x, runs, bend_angle_deg, path, title="", ylabel="penetration rate (m/s)"):
     """Several runs' extrados curves on one plot; runs = [(label, rate, sem or None, n_windows)]."""
     fig, ax = plt.subplots(figsize=(8, 4.5))
