@@ -20,7 +20,7 @@ sys.path.insert(0, os.path.dirname(__file__))
 import fixtures as fx  # noqa: E402
 from erodem_post import PostError  # noqa: E402
 from erodem_post.compare import compare  # noqa: E402
-from erodem_post.post import post_case, read_csv_table  # noqa: E402
+from erodem_post.post import post_case, post_files, read_csv_table  # noqa: E402
 from erodem_post.totals import totals  # noqa: E402
 
 RHO = 2700.0
@@ -131,6 +131,30 @@ class PostCase(unittest.TestCase):
             post_case(os.path.join(self.tmp.name, "empty"))
         with self.assertRaisesRegex(PostError, "not a case directory"):
             post_case(os.path.join(self.tmp.name, "nowhere"))
+
+
+class Elbow(unittest.TestCase):
+    def test_90_degree_elbow_with_penetration_per_mass(self):
+        # Validation-case measure (Chen et al. 2004): penetration per particle mass, m/kg =
+        # rate (m/s) / particle mass flow (kg/s). Uniform 4e-10 m/s at 2.08e-4 kg/s (MODEL.md)
+        # -> 4e-10 / 2.08e-4 = 1.923e-6 m/kg in every bin; 90 / 3 = 30 bins.
+        with tempfile.TemporaryDirectory() as d:
+            bend = fx.default_bend(R=0.0381, angle=90.0, D=0.0254, L_in=0.05, L_out=0.05)
+            bj = os.path.join(d, "bend.json")
+            fx.write_bend_json(bj, bend)
+            m = fx.wall_mesh(bend, n_theta=30, n_phi=12, n_leg=2)
+            c, n, a = fx.triangle_props(m["vertices"])
+            wf = os.path.join(d, "wear.csv")
+            fx.write_wear_csv(wf, c, n, a, 4e-10 * a * 3.0, t0=1.0, t1=4.0)
+            s = post_files([wf], bj, os.path.join(d, "post"), mass_flow=2.08e-4)
+            _, cols = read_csv_table(os.path.join(d, "post", "wear_vs_angle.csv"))
+            self.assertEqual(len(cols["theta_mid_deg"]), 30)
+            np.testing.assert_allclose(cols["extrados_penetration_per_mass_m_kg"],
+                                       4e-10 / 2.08e-4, rtol=1e-9)
+            self.assertEqual(s["particle_mass_flow_kg_s"], 2.08e-4)
+            self.assertTrue(os.path.isfile(os.path.join(d, "post", "wear_per_mass_vs_angle.png")))
+            with self.assertRaisesRegex(PostError, "mass flow = -1.0 kg/s must be positive"):
+                post_files([wf], bj, os.path.join(d, "post"), mass_flow=-1.0)
 
 
 class Comparisons(unittest.TestCase):

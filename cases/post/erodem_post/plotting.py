@@ -31,32 +31,37 @@ def _mass_axis(ax, rho):
         sec.set_ylabel("mass-loss rate (kg m$^{-2}$ s$^{-1}$)")
 
 
-def _curve(ax, x, c, label, color=None, style="-"):
-    line, = ax.plot(x, c.rate, style, drawstyle="steps-mid", label=label, color=color, lw=1.4)
+def _curve(ax, x, c, label, color=None, style="-", scale=1.0):
+    y = c.rate * scale
+    line, = ax.plot(x, y, style, drawstyle="steps-mid", label=label, color=color, lw=1.4)
     if c.rate_sem is not None:
-        ax.fill_between(x, c.rate - c.rate_sem, c.rate + c.rate_sem, step="mid", alpha=0.25,
+        e = c.rate_sem * scale
+        ax.fill_between(x, y - e, y + e, step="mid", alpha=0.25,
                         color=line.get_color(), lw=0,
                         label=f"{label}: ±1 s.e. ({c.n_windows} sub-windows)")
     return line
 
 
-def plot_wear_curve(prof, peaks, bend_angle_deg, path, title=""):
-    """Extrados and whole-wall penetration rate against bend angle, peaks marked."""
+def plot_wear_curve(prof, peaks, bend_angle_deg, path, title="", scale=1.0,
+                    ylabel="penetration rate (m/s)", mass_axis=True):
+    """Extrados and whole-wall penetration rate (times scale) against bend angle, peaks marked."""
     fig, ax = plt.subplots(figsize=(8, 4.5))
     _shade_zones(ax, bend_angle_deg)
     x = prof.extrados.mid
-    _curve(ax, x, prof.extrados, f"extrados, |phi| <= {0.5 * prof.band_deg:g} deg", "C3")
-    _curve(ax, x, prof.wall, "whole circumference", "C0", "--")
+    _curve(ax, x, prof.extrados, f"extrados, |phi| <= {0.5 * prof.band_deg:g} deg", "C3",
+           scale=scale)
+    _curve(ax, x, prof.wall, "whole circumference", "C0", "--", scale=scale)
     for pk in peaks:
-        ax.plot(pk.x, pk.value, "kv", ms=7)
-        ax.annotate(f"#{pk.rank}: {pk.x:.1f} deg", (pk.x, pk.value), xytext=(0, 8),
+        ax.plot(pk.x, pk.value * scale, "kv", ms=7)
+        ax.annotate(f"#{pk.rank}: {pk.x:.1f} deg", (pk.x, pk.value * scale), xytext=(0, 8),
                     textcoords="offset points", ha="center", fontsize=8)
     ax.set_xlim(0.0, bend_angle_deg)
     ax.set_ylim(bottom=0.0)
     ax.set_xlabel("bend angle theta (deg), 0 = bend inlet")
-    ax.set_ylabel("penetration rate (m/s)")
+    ax.set_ylabel(ylabel)
     ax.ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))
-    _mass_axis(ax, prof.wall_density)
+    if mass_axis:
+        _mass_axis(ax, prof.wall_density)
     ax.set_title(title or f"wear rate along the bend ({prof.bin_deg:g}-deg bins)", fontsize=10)
     ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
     ax.grid(alpha=0.3)

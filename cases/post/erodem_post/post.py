@@ -96,13 +96,22 @@ def _meta(prof, bend, wear):
             "rate": "sum W / (sum area * window) per bin; NaN = no triangle in the bin"}
 
 
-def write_outputs(prof, found, bend, wear, out_dir, title=""):
-    """All files of one run; returns the summary dict (also written as summary.json)."""
+def write_outputs(prof, found, bend, wear, out_dir, title="", mass_flow=None):
+    """All files of one run; returns the summary dict (also written as summary.json).
+
+    mass_flow (kg/s of particles) adds the penetration per particle mass, rate / mass_flow in
+    m/kg (the elbow validation's measure, Chen et al. 2004), as columns and a figure.
+    """
     os.makedirs(out_dir, exist_ok=True)
     meta = _meta(prof, bend, wear)
     e = prof.extrados.edges
     h1, c1 = _curve_columns("extrados", prof.extrados)
     h2, c2 = _curve_columns("wall", prof.wall)
+    if mass_flow is not None:
+        meta["particle_mass_flow_kg_s"] = _fmt(mass_flow)
+        for c, prefix in ((prof.extrados, "extrados"), (prof.wall, "wall")):
+            h2.append(f"{prefix}_penetration_per_mass_m_kg")
+            c2.append(c.rate / mass_flow)
     write_csv(os.path.join(out_dir, "wear_vs_angle.csv"),
               ["theta_lo_deg", "theta_hi_deg", "theta_mid_deg"] + h1 + h2,
               [e[:-1], e[1:], prof.extrados.mid] + c1 + c2, meta)
@@ -144,6 +153,11 @@ def write_outputs(prof, found, bend, wear, out_dir, title=""):
     plotting.plot_wear_curve(prof, found, bend.angle_deg, png("wear_vs_angle.png"), title)
     plotting.plot_along_pipe(prof, bend.angle_deg, png("wear_along_pipe.png"), title)
     plotting.plot_wall_map(prof, os.path.join(out_dir, "wall_map.png"), title)
+    if mass_flow is not None:
+        plotting.plot_wear_curve(prof, found, bend.angle_deg, png("wear_per_mass_vs_angle.png"),
+                                 title or f"penetration per particle mass ({mass_flow:g} kg/s "
+                                 "of particles)", scale=1.0 / mass_flow,
+                                 ylabel="penetration per particle mass (m/kg)", mass_axis=False)
 
     jnum = lambda v: None if v is None or (isinstance(v, float) and math.isnan(v)) else v
     summary = {
@@ -158,6 +172,7 @@ def write_outputs(prof, found, bend, wear, out_dir, title=""):
         "bend_wear_rate_kg_s": jnum(prof.bend_mass_rate),
         "triangles": prof.n_triangles, "bend_triangles": prof.n_bend_triangles,
         "impacts": prof.total_impacts,
+        "particle_mass_flow_kg_s": mass_flow,
         "options": {"bin_deg": prof.bin_deg, "extrados_band_deg": prof.band_deg,
                     "phi_bin_deg": prof.phi_bin_deg, "leg_bin_m": prof.leg_bin_m},
         "peaks": [{"rank": p.rank, "theta_deg": p.x, "rate_m_s": p.value,
@@ -197,13 +212,16 @@ def post_files(wear_files, bend_json, out_dir, skip_empty_windows=False,
                n_peaks=peakmod.DEFAULT_N_PEAKS,
                peak_separation_deg=peakmod.DEFAULT_MIN_SEPARATION_DEG,
                peak_prominence=peakmod.DEFAULT_MIN_PROMINENCE, title="", vtk_field=None,
-               vtk_kind="depth", window=None, wall_density=None):
+               vtk_kind="depth", window=None, wall_density=None, mass_flow=None):
     """Post-process given wear files on a given bend; returns the summary dict.
 
     A single `.vtk` input is a LIGGGHTS mesh dump: vtk_field names its per-triangle field,
     vtk_kind says how to read it (erodem_post.vtkdump) and window = (start_s, end_s) is the time
-    over which it accumulated. wall_density (kg/m3) overrides the files' value.
+    over which it accumulated. wall_density (kg/m3) overrides the files' value. mass_flow
+    (kg/s of particles) adds penetration per particle mass (m/kg).
     """
+    if mass_flow is not None and not (mass_flow > 0 and math.isfinite(mass_flow)):
+        raise PostError(f"particle mass flow = {mass_flow} kg/s must be positive")
     if not (isinstance(n_peaks, int) and n_peaks >= 1):
         raise PostError(f"number of peaks = {n_peaks} must be an integer >= 1")
     if not peak_separation_deg >= 0:
@@ -222,7 +240,7 @@ def post_files(wear_files, bend_json, out_dir, skip_empty_windows=False,
                            phi_bin_deg=phi_bin_deg, leg_bin_m=leg_bin_m)
     found = peakmod.find_peaks(prof.extrados.mid, prof.extrados.rate, n=n_peaks,
                                min_separation=peak_separation_deg, min_prominence=peak_prominence)
-    return write_outputs(prof, found, bend, wear, out_dir, title)
+    return write_outputs(prof, found, bend, wear, out_dir, title, mass_flow)
 
 
 def post_case(case_dir, wear_files=None, bend_json=None, out_dir=None, **options):
@@ -286,6 +304,9 @@ def main(argv=None):
                         "(default %(default)s)")
     p.add_argument("--wall-density", type=float, default=None,
                    help="wall density, kg/m3, overriding the wear files' value (for kg rates)")
+    p.add_argument("--mass-flow", type=float, default=None, metavar="KG_S",
+                   help="particle mass flow, kg/s: adds penetration per particle mass (m/kg) "
+                        "columns and wear_per_mass_vs_angle.png (elbow validation)")
     p.add_argument("--vtk-field", metavar="NAME",
                    help="for a LIGGGHTS `dump mesh/gran/VTK` file: the per-triangle field to "
                         "bin (e.g. wear for `wear finnie`, siem_volume)")
@@ -300,7 +321,8 @@ def main(argv=None):
     opts = dict(bin_deg=a.bin_deg, band_deg=a.band_deg, phi_bin_deg=a.phi_bin_deg,
                 leg_bin_m=a.leg_bin_m, n_peaks=a.peaks, peak_separation_deg=a.peak_separation_deg,
                 peak_prominence=a.peak_prominence, title=a.title, vtk_field=a.vtk_field,
-                vtk_kind=a.vtk_kind, window=a.window, wall_density=a.wall_density)
+                vtk_kind=a.vtk_kind, window=a.window, wall_density=a.wall_density,
+                mass_flow=a.mass_flow)
     try:
         if len(a.inputs) == 1 and os.path.isdir(a.inputs[0]):
             s = post_case(a.inputs[0], bend_json=a.bend, out_dir=a.out, **opts)
