@@ -61,6 +61,7 @@ def _last_error(log_path):
 
 _SOLVING = re.compile(r"Solving for (\w+), Initial residual = ([-+.\deE]+), Final residual")
 _TIME = re.compile(r"^Time = (\d+)\s*$")
+_CPU = re.compile(r"^ExecutionTime = ([.\deE+-]+) s\s+ClockTime = ([.\deE+-]+) s")
 
 
 class ResidualTracker:
@@ -72,6 +73,8 @@ class ResidualTracker:
         self.first = None
         self.history = []
         self.converged = False
+        self.cpu_s = None     # simpleFoam's own CPU time (master rank) and wall clock
+        self.clock_s = None
         self.report_every = report_every
         self.printer = printer
         self.t0 = time.time()
@@ -88,6 +91,10 @@ class ResidualTracker:
             field = m.group(1)
             if field not in self.current:  # U components: keep the first solve of each
                 self.current[field] = float(m.group(2))
+            return
+        m = _CPU.match(line)
+        if m:
+            self.cpu_s, self.clock_s = float(m.group(1)), float(m.group(2))
             return
         if "SIMPLE solution converged" in line:
             self.converged = True

@@ -88,6 +88,9 @@ def run(case_dir, v, options, printer):
     else:
         printer(f"  WARNING: cfd NOT converged: hit the cap of {v['cfd.max_iterations']} "
                 f"iterations before the residual targets")
+    if tracker.cpu_s is not None:
+        printer(f"  cfd: simpleFoam CPU {tracker.cpu_s:.0f} s per rank, wall clock "
+                f"{tracker.clock_s:.0f} s")
     if yplus:
         printer(f"  cfd: wall y+ (first cell centre) min {yplus['min']:.1f}, average "
                 f"{yplus['average']:.1f}, max {yplus['max']:.1f}")
@@ -103,4 +106,6 @@ def run(case_dir, v, options, printer):
         "final_residuals": final,
         "latest_time": latest,
         "wall_y_plus": yplus,
+        "solver_cpu_s": tracker.cpu_s,
+        "solver_clock_s": tracker.clock_s,
     }
