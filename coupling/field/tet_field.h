@@ -34,6 +34,9 @@ class TetField final : public FrozenField {
   std::int64_t locate(const Vec3& x, Hint hint, std::array<double, 4>& weights) const;
   // Same, global search only (no walk).
   std::int64_t locate_cold(const Vec3& x, std::array<double, 4>& weights) const;
+  // Walk only, from a valid tet `start`: -1 if it leaves through the boundary or runs out of
+  // steps (locate() then falls back to the global search). For diagnostics and the benchmark.
+  std::int64_t walk(const Vec3& x, std::int64_t start, std::array<double, 4>& weights) const;
   std::int64_t cell_of(Hint tet) const;  // owning cell of a tet (a hint), -1 if invalid
   std::int64_t n_tets() const { return static_cast<std::int64_t>(tets_.size()); }
   bool has_turbulence() const { return has_turbulence_; }  // k and epsilon present
@@ -57,7 +60,6 @@ class TetField final : public FrozenField {
 
   void build_tets(const FieldMesh& m);
   void barycentric(const Tet& t, const Vec3& x, std::array<double, 4>& l) const;
-  std::int64_t walk(const Vec3& x, std::int64_t start, std::array<double, 4>& l) const;
 
   std::vector<Tet> tets_;
   std::vector<std::int32_t> cell_tets_;  // CSR: tets of cell c in [cell_tets_[c], [c+1])

@@ -1,1 +1,28 @@
-# tests/field: to be filled in
+# tests/field: field.h5 schema, FrozenField location/interpolation, foam2h5 end to end.
+# The bend90 fixture case (fixtures/bend90, a 3,696-cell blockMesh O-grid bend) is meshed and
+# exported once by make_bend90_case.sh, a ctest fixture the other tests require.
+find_package(Threads REQUIRED)
+set(BEND90_DIR ${CMAKE_CURRENT_BINARY_DIR}/bend90)
+add_test(NAME field.bend90_case
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_bend90_case.sh
+          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bend90 ${BEND90_DIR} $<TARGET_FILE:foam2h5>)
+set_tests_properties(field.bend90_case PROPERTIES
+  FIXTURES_SETUP field_bend90 LABELS fast ENVIRONMENT "WM_PROJECT_DIR=/usr/share/openfoam")
+
+add_executable(erodem_field_tests
+  test_field_h5.cpp
+  test_tet_field.cpp
+  test_foam2h5_cli.cpp
+  test_vorticity.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../flowfield_export/foam2h5/vorticity.cpp)
+target_include_directories(erodem_field_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../flowfield_export/foam2h5
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../coupling/field)
+target_include_directories(erodem_field_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(erodem_field_tests PRIVATE erodem_field ${HDF5_LIBRARIES} GTest::gtest_main
+  Threads::Threads)
+target_compile_definitions(erodem_field_tests PRIVATE
+  ERODEM_BEND90_DIR="${BEND90_DIR}" ERODEM_FOAM2H5="$<TARGET_FILE:foam2h5>")
+add_dependencies(erodem_field_tests foam2h5)
+gtest_discover_tests(erodem_field_tests
+  PROPERTIES LABELS fast FIXTURES_REQUIRED field_bend90
+             ENVIRONMENT "WM_PROJECT_DIR=/usr/share/openfoam")
