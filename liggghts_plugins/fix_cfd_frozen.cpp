@@ -62,8 +62,8 @@ const std::vector<Keyword>& keywords() {
       {"magnus", {"oesterle_dinh", "off"}, "", "", "oesterle_dinh", "rotation lift (eqs. 20-23)"},
       {"buoyancy", {"yes", "no"}, "", "", "yes", "-V rho_f g with g of fix gravity (eq. 24)"},
       {"torque", {"rubinow_keller", "off"}, "", "", "rubinow_keller", "fluid torque (eqs. 25-26)"},
-      {"rho", {}, "positive number", "kg/m3", "from file", "gas density"},
-      {"mu", {}, "positive number", "Pa s", "from file", "gas dynamic viscosity"},
+      {"rho", {}, "positive number", "kg/m3", "from the file", "gas density"},
+      {"mu", {}, "positive number", "Pa s", "from the file", "gas dynamic viscosity"},
   };
   return table;
 }

@@ -27,12 +27,14 @@ the correlations written out again in this file (not by calling erodem's physics
   restart           run N + write_restart + read_restart + run N = run N + run N (1e-12), with
                     the outside-mesh counter carried over.
   errors            bad input: each error message names the keyword/value/file and what is allowed.
+  doc               the keyword table of docs/fix_cfd_frozen.md matches the one in the code.
 
 Tolerances: 0.5 % of the velocity scale (issue 3); measured deviations are printed.
 """
 import argparse
 import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -464,10 +466,52 @@ def check_restart(args, tmp):
           "before entering the gas" % (worst, full["cfd[8]"][-1]))
 
 
+def check_doc(args, tmp):
+    """docs/fix_cfd_frozen.md's keyword table = the keyword table in fix_cfd_frozen.cpp."""
+    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    code = open(os.path.join(repo, "liggghts_plugins", "fix_cfd_frozen.cpp")).read()
+    drag_h = open(os.path.join(repo, "coupling", "physics", "drag.h")).read()
+    doc = open(os.path.join(repo, "docs", "fix_cfd_frozen.md")).read()
+    rows = re.findall(r'\{"(\w+)",\s*(\{[^}]*\}|\w+\(\)),\s*"([^"]*)",\s*"([^"]*)",\s*"([^"]*)"',
+                      code)
+    if len(rows) < 8:
+        sys.exit("FAIL doc: could not read the keyword table from fix_cfd_frozen.cpp (%d rows)"
+                 % len(rows))
+    doc_rows = {}
+    syntax = doc[doc.index("## Syntax"):doc.index("## Examples")]
+    for line in syntax.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 5 and cells[0].startswith("`"):
+            doc_rows[cells[0].strip("`")] = cells
+    problems = []
+    for name, choices, kind, units, default in rows:
+        if choices == "drag_choices()":
+            words = re.findall(r'\{"(\w+)", DragLaw::', drag_h) + ["off"]
+        else:
+            words = re.findall(r'"([^"]+)"', choices)
+        cells = doc_rows.get(name)
+        if cells is None:
+            problems.append("keyword %s missing from the doc table" % name)
+            continue
+        for w in words:
+            if "`%s`" % w not in cells[1]:
+                problems.append("%s: value %s not in the doc" % (name, w))
+        if (units or "-") != cells[2]:
+            problems.append("%s: units %r in code, %r in the doc" % (name, units, cells[2]))
+        if not cells[4].replace("`", "").startswith(default):
+            problems.append("%s: default %r in code, %r in the doc" % (name, default, cells[4]))
+    extra = set(doc_rows) - {r[0] for r in rows}
+    if extra:
+        problems.append("doc lists keywords the code does not have: %s" % sorted(extra))
+    if problems:
+        sys.exit("FAIL doc: " + "; ".join(problems))
+    print("OK doc: %d keywords, values, units and defaults agree" % len(rows))
+
+
 CHECKS = {"relax_stokes": check_relax_stokes, "relax_schiller": check_relax_schiller,
           "settling": check_settling, "outside": check_outside, "mpi": check_mpi,
           "errors": check_errors, "shear_lift": check_shear_lift, "magnus": check_magnus,
-          "spin_decay": check_spin_decay, "restart": check_restart}
+          "spin_decay": check_spin_decay, "restart": check_restart, "doc": check_doc}
 
 
 def main():
