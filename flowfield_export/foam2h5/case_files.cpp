@@ -118,11 +118,15 @@ Transport read_transport(const std::string& case_dir, std::optional<double> rho_
 }
 
 std::string openfoam_version(const std::string& case_dir, const std::string& time_name) {
+  // OpenFOAM's own habit: CASE/log.*; erodem-case's: CASE/../logs/*.log (CASE is RUN/foam).
   std::vector<fs::path> logs;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(case_dir, ec))
     if (e.is_regular_file() && e.path().filename().string().rfind("log", 0) == 0)
       logs.push_back(e.path());
+  const fs::path run_logs = fs::path(case_dir).parent_path() / "logs";
+  for (const auto& e : fs::directory_iterator(run_logs, ec))
+    if (e.is_regular_file() && e.path().extension() == ".log") logs.push_back(e.path());
   std::sort(logs.begin(), logs.end());
   const std::regex build("^Build\\s*:\\s*(.+?)\\s*$");
   for (const fs::path& p : logs) {

@@ -36,7 +36,8 @@ Transport read_transport(const std::string& case_dir, std::optional<double> rho_
 // Value of dictionary entry `key` (a number, optionally after a dimension set) in `text`.
 std::optional<double> dictionary_number(const std::string& text, const std::string& key);
 
-// "OPENFOAM=1912 patch=200626" style build line from the case's log files, else the banner's
+// "OPENFOAM=1912 patch=200626" style build line from the case's log files (CASE/log*, or
+// CASE/../logs/*.log as erodem-case lays out a run), else the banner's
 // Version in the time directory's U, else "unknown".
 std::string openfoam_version(const std::string& case_dir, const std::string& time_name);
 
