@@ -32,15 +32,15 @@ inline double difelice_cd(double re) {
   return s * s;
 }
 
-// Eq. 12 (Di Felice 1994): voidage exponent gamma(Re); tends to 3.7 at both ends, 3.05 at Re
-// ~ 31.6.
+// Eq. 12 (Di Felice 1994): gamma = 3.7 - 0.65 exp(-(1.5 - lg Re)^2 / 2).
+// Tends to 3.7 at both ends; minimum 3.05 at Re = 31.6.
 inline double difelice_gamma(double re) {
   const double x = kDiFeliceGammaCentre - std::log10(re);
   return kDiFeliceGammaMax - kDiFeliceGammaDip * std::exp(-0.5 * x * x);
 }
 
-// Di Felice (1994) voidage factor a_f^(2 - gamma) (printed eq. 11 reads a_f^2 a_f^(1-gamma)); 1 at
-// a_f = 1.
+// Eq. 11 voidage factor a_f^(2 - gamma) (Di Felice 1994; printed: a_f^2 a_f^(1-gamma)).
+// Equals 1 for a_f = 1 (one-way coupling).
 inline double difelice_voidage_factor(double voidage, double re) {
   return std::pow(voidage, 2.0 - difelice_gamma(re));
 }
@@ -66,10 +66,10 @@ constexpr double kHoelzerNewton = 0.42;
 constexpr double kHoelzerNewtonExponent = 0.4;
 constexpr double kHoelzerNewtonShapePower = 0.2;
 
-// Eq. 14 (Hoelzer & Sommerfeld 2008, published form: phi_par in the first term, log10):
-// C_D = 8/(Re sqrt phi_par) + 16/(Re sqrt phi) + 3/(sqrt(Re) phi^0.75) + 0.42 10^(0.4 (-lg
-// phi)^0.2)/phi_perp. Re on the volume-equivalent diameter; phi sphericity, phi_perp crosswise,
-// phi_par lengthwise.
+// Eq. 14 (Hoelzer & Sommerfeld 2008): C_D(Re, phi, phi_perp, phi_par), published form.
+// C_D = 8/(Re sqrt phi_par) + 16/(Re sqrt phi) + 3/(sqrt(Re) phi^0.75)
+//       + 0.42 10^(0.4 (-log10 phi)^0.2) / phi_perp   (the paper prints phi_perp in the first term)
+// Re on the volume-equivalent diameter; phi sphericity, phi_perp crosswise, phi_par lengthwise.
 inline double hoelzer_sommerfeld_cd(double re, double phi, double phi_perp, double phi_par) {
   const double newton =
       kHoelzerNewton *

@@ -17,15 +17,15 @@
 namespace erodem::physics {
 
 // --- Saffman (1965) with Mei (1992) -------------------------------------------------------------
-constexpr double kSaffmanConstant =
-    1.615; // = 6.46/4 on the diameter (Saffman 1965); paper prints 1.165
+// Saffman (1965): 6.46 on the radius = 1.615 on the diameter; the paper prints 1.165 (transposed).
+constexpr double kSaffmanConstant = 1.615;
 constexpr double kMeiSqrtBeta = 0.3314; // eq. 17
 constexpr double kMeiDecayRe = 10.0;    // eq. 17: exp(-Re_p/10)
 constexpr double kMeiHighRe = 0.0524;   // eq. 17, Re_p > 40
 constexpr double kMeiSwitchRe = 40.0;
 
-// Eq. 17 (Mei 1992): C_IS = (1 - 0.3314 sqrt b) exp(-Re/10) + 0.3314 sqrt b (Re <= 40), 0.0524
-// sqrt(b Re).
+// Eq. 17 (Mei 1992): Saffman lift correction C_IS(Re_p, beta).
+// C_IS = (1 - 0.3314 sqrt b) exp(-Re/10) + 0.3314 sqrt b for Re <= 40, 0.0524 sqrt(b Re) above.
 inline double saffman_mei_coefficient(double re_p, double beta) {
   if (re_p <= kMeiSwitchRe) {
     const double a = kMeiSqrtBeta * std::sqrt(beta);
@@ -56,8 +56,8 @@ constexpr double kOesterleDinhDecay = 0.05684; // eq. 21 exponent factor
 constexpr double kOesterleDinhRotExp = 0.4;
 constexpr double kOesterleDinhSlipExp = 0.3;
 
-// Eq. 21 (Oesterle & Bui Dinh 1998): C_IM = 0.45 + (Re_r/Re_p - 0.45) exp(-0.05684 Re_r^0.4
-// Re_p^0.3).
+// Eq. 21 (Oesterle & Bui Dinh 1998): Magnus lift coefficient C_IM(Re_p, Re_r).
+// C_IM = 0.45 + (Re_r/Re_p - 0.45) exp(-0.05684 Re_r^0.4 Re_p^0.3).
 inline double oesterle_dinh_coefficient(double re_p, double re_r) {
   const double decay = std::exp(-kOesterleDinhDecay * std::pow(re_r, kOesterleDinhRotExp) *
                                 std::pow(re_p, kOesterleDinhSlipExp));

@@ -5,8 +5,7 @@
 
 namespace erodem::physics {
 
-// Eq. 12 / 18: particle Reynolds number rho d voidage |u_f - u_p| / mu (voidage = gas fraction
-// a_f).
+// Eqs. 12, 18: particle Reynolds number rho d a_f |u_f - u_p| / mu (a_f = voidage, gas fraction).
 inline double particle_reynolds(double rho_f, double slip_speed, double d, double mu_f,
                                 double voidage = 1.0) {
   return rho_f * d * voidage * slip_speed / mu_f;

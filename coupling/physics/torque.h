@@ -28,8 +28,8 @@ inline double rotational_torque_coefficient(double re_r) {
   return kDennisSqrt / std::sqrt(re_r) + kDennisLinear / re_r;
 }
 
-// Eq. 25: T = rho/2 (d/2)^5 C_R |Omega| Omega; equals pi mu d^3 Omega (= 8 pi mu r^3 Omega) for
-// Re_r <= 32.
+// Eq. 25 (Rubinow & Keller 1961): T = rho/2 (d/2)^5 C_R |Omega| Omega.
+// Equals pi mu d^3 Omega (= 8 pi mu r^3 Omega) for Re_r <= 32.
 inline Vec3 rotational_torque(const Vec3& rotation, double d, double rho_f, double mu_f,
                               double alpha = 1.0) {
   const double om = norm(rotation);

@@ -77,8 +77,8 @@ TEST(CoarseGraining, CoarseParticleKeepsOriginalAcceleration) {
 }
 
 TEST(CoarseGraining, TorqueKeepsOriginalSpinRelaxation) {
-  // Moment of inertia m d^2 / 10 scales with alpha^5: T(alpha, d) / I(d) = T(1, d/alpha) /
-  // I(d/alpha).
+  // Moment of inertia m d^2 / 10 scales with alpha^5, so
+  // T(alpha, d) / I(d) = T(1, d/alpha) / I(d/alpha).
   auto inertia = [](double d) { return 2650.0 * sphere_volume(d) * d * d / 10.0; };
   for (double alpha : kAlphas) {
     const double d_o = kD / alpha;

@@ -25,9 +25,9 @@ TEST(SaffmanMeiLift, CoefficientHandCalculation) {
 }
 
 TEST(SaffmanMeiLift, BranchAtReFortyJumpsByTheDecayTerm) {
-  // Mei's high-Re branch 0.0524 sqrt(40 beta) = 0.33141 sqrt(beta) is the low branch's asymptote,
-  // so the printed form jumps at Re = 40 by (1 - a) e^-4: at beta = 0.1, 0.1211941 -> 0.1048 (-13.5
-  // %).
+  // Mei's high-Re branch 0.0524 sqrt(40 beta) = 0.33141 sqrt(beta) is the low branch's
+  // asymptote, so the printed form jumps at Re = 40 by (1 - a) e^-4:
+  // at beta = 0.1, 0.1211941 -> 0.1048 (-13.5 %).
   EXPECT_NEAR(saffman_mei_coefficient(40.0, 0.1), 0.1211941, 1e-7);
   EXPECT_NEAR(saffman_mei_coefficient(std::nextafter(40.0, 41.0), 0.1), 0.1048, 1e-7);
 }

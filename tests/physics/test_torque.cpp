@@ -34,8 +34,8 @@ TEST(RotationalTorque, OpposesParticleSpinInStillGas) {
 TEST(RotationalTorque, DennisBranchHandCalculation) {
   // Re_r = 64: 12.9/8 + 128.4/64 = 1.6125 + 2.00625 = 3.61875
   EXPECT_NEAR(rotational_torque_coefficient(64.0), 3.61875, 1e-12);
-  // Re_r = 400 (above the paper's range; Dennis form kept): 12.9/20 + 128.4/400 = 0.645 + 0.321 =
-  // 0.966
+  // Re_r = 400, above the paper's range (Dennis form kept):
+  // 12.9/20 + 128.4/400 = 0.645 + 0.321 = 0.966
   EXPECT_NEAR(rotational_torque_coefficient(400.0), 0.966, 1e-12);
 }
 
