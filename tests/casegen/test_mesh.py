@@ -97,6 +97,22 @@ class AllTemplatesMesh(unittest.TestCase):
                 # same surface: the triangle areas add up to the OpenFOAM face areas
                 self.assertAlmostEqual(stl_area(stl) / faces_area(mesh, patch), 1.0, places=9)
 
+    def test_stl_normals_point_out_of_the_gas(self):
+        for c in self.cases:
+            tri = read_stl_vertices(os.path.join(c.dir, "geometry", "wall.stl")).reshape(-1, 3, 3)
+            n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+            n /= np.linalg.norm(n, axis=1)[:, None]
+            centre = tri.mean(axis=1)
+            step = 1e-3 * c.bend.diameter
+            self.assertTrue(np.all(c.bend.distance_to_axis(centre + step * n) >
+                                   c.bend.distance_to_axis(centre)))
+            bj = json.loads(read_text(os.path.join(c.dir, "geometry", "bend.json")))
+            for stem in ("inlet", "outlet"):
+                tri = read_stl_vertices(os.path.join(c.dir, "geometry", f"{stem}.stl"))
+                tri = tri.reshape(-1, 3, 3)
+                n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+                self.assertTrue(np.all(n @ np.array(bj[f"{stem}_normal"]) > 0), stem)
+
     def test_wall_on_analytic_pipe_surface(self):
         for c in self.cases:
             stl = read_stl_vertices(os.path.join(c.dir, "geometry", "wall.stl"))
