@@ -23,6 +23,7 @@
 #include "group.h"
 #include "mesh_module_injection.h"
 #include "modify.h"
+#include "output.h"
 #include "physics/siem.h"
 #include "tri_mesh.h"
 #include "update.h"
@@ -80,7 +81,7 @@ FixWearSiem::FixWearSiem(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) : Fix(lmp
   extscalar = 0;
   extvector = 0;
   restart_global = 1;
-  nevery = file_every_ > 0 ? file_every_ : 1;
+  nevery = 1;
   settings_.groupbit = groupbit;
 
   for (const std::string& mesh_id : mesh_ids_) {
@@ -200,7 +201,9 @@ FixMeshSurface* FixWearSiem::find_wall_mesh(const std::string& mesh_id, FixWallG
 }
 
 int FixWearSiem::setmask() {
-  return file_every_ > 0 ? LAMMPS_NS::FixConst::END_OF_STEP : 0;
+  // end_of_step runs every step (before output): it refreshes the derived per-triangle fields
+  // on dump steps and writes the CSV files on their steps.
+  return LAMMPS_NS::FixConst::END_OF_STEP;
 }
 
 void FixWearSiem::post_create_pre_restart() {
@@ -260,6 +263,11 @@ double FixWearSiem::current_time() const {
 }
 
 void FixWearSiem::end_of_step() {
+  // Output::write follows end_of_step in the same step; dumps read the element properties.
+  if (update->ntimestep == output->next_dump_any) {
+    const double now = current_time();
+    for (MeshModuleSiem* module : modules_) module->update_derived(now);
+  }
   if (file_every_ > 0 && update->ntimestep % file_every_ == 0) write_files();
 }
 

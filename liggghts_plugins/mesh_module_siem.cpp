@@ -1,6 +1,7 @@
 // SIEM wear accumulator of one wall mesh (see mesh_module_siem.h; MODEL.md eqs. 27-28).
 #include "mesh_module_siem.h"
 
+#include <algorithm>
 #include <string>
 #include <unordered_map>
 
@@ -90,10 +91,8 @@ double MeshModuleSiem::current_time() const {
 }
 
 void MeshModuleSiem::pre_force(int) {
-  // The mesh has just cleared its comm_reverse containers; clear ours explicitly anyway so the
-  // step sums never depend on that detail.
-  energy_step_->setAll(0.0);
-  impacts_step_->setAll(0.0);
+  // The step containers are zero here: final_integrate() empties them after folding (and the
+  // mesh clears its comm_reverse containers before the force pass as well).
   in_step_ = true;
   // ntimestep is already this step's number: current_time() is the time at its end.
   accumulating_ = current_time() > settings_.start_time;
@@ -133,14 +132,23 @@ void MeshModuleSiem::add_particle_contribution(int ip, double* frc, double* delt
 
 void MeshModuleSiem::final_integrate() {
   // Runs after the mesh's reverse communication: step containers of owned triangles now hold
-  // the contributions of all ranks.
+  // the contributions of all ranks. One pass over the owned triangles per step (on the
+  // containers' contiguous storage); the derived fields are computed only when something reads
+  // them (update_derived).
   in_step_ = false;
   const int n_owned = mesh->sizeLocal();
+  const int n_local = n_owned + mesh->sizeGhost();
+  double* energy = energy_->begin();
+  double* impacts = impacts_->begin();
+  double* energy_step = energy_step_->begin();
+  double* impacts_step = impacts_step_->begin();
   for (int i = 0; i < n_owned; ++i) {
-    (*energy_)(i) += (*energy_step_)(i);
-    (*impacts_)(i) += (*impacts_step_)(i);
+    energy[i] += energy_step[i];
+    impacts[i] += impacts_step[i];
   }
-  update_derived(current_time());
+  // Empty for the next step (ghost copies included: they were sent to their owners).
+  std::fill(energy_step, energy_step + n_local, 0.0);
+  std::fill(impacts_step, impacts_step + n_local, 0.0);
 }
 
 void MeshModuleSiem::update_derived(double now) {

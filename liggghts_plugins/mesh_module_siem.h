@@ -65,6 +65,8 @@ class MeshModuleSiem : public LAMMPS_NS::MeshModule {
   void final_integrate() override;
 
   // Recomputes siem_volume, siem_rate, siem_mass_rate of owned triangles for time `now` [s].
+  // Called by fix wear/siem before a mesh dump is written (a pass over the whole mesh, so not
+  // every step).
   void update_derived(double now);
 
   // Sums over this rank's owned triangles.
