@@ -254,6 +254,15 @@ void FixWearSiem::init() {
 
 void FixWearSiem::setup(int) {
   // Derived fields (volume, rates) are right from the first dump of a run, also after a restart.
+  update_derived();
+}
+
+void FixWearSiem::post_run() {
+  // ... and for a write_dump after the run.
+  update_derived();
+}
+
+void FixWearSiem::update_derived() {
   const double now = current_time();
   for (MeshModuleSiem* module : modules_) module->update_derived(now);
 }
@@ -264,10 +273,7 @@ double FixWearSiem::current_time() const {
 
 void FixWearSiem::end_of_step() {
   // Output::write follows end_of_step in the same step; dumps read the element properties.
-  if (update->ntimestep == output->next_dump_any) {
-    const double now = current_time();
-    for (MeshModuleSiem* module : modules_) module->update_derived(now);
-  }
+  if (update->ntimestep == output->next_dump_any) update_derived();
   if (file_every_ > 0 && update->ntimestep % file_every_ == 0) write_files();
 }
 

@@ -38,6 +38,7 @@ class FixWearSiem : public LAMMPS_NS::Fix {
   void init() override;
   void setup(int vflag) override;
   void end_of_step() override;
+  void post_run() override;
 
   double compute_scalar() override;
   double compute_vector(int i) override;
@@ -50,6 +51,7 @@ class FixWearSiem : public LAMMPS_NS::Fix {
   LAMMPS_NS::FixMeshSurface* find_wall_mesh(const std::string& mesh_id,
                                             LAMMPS_NS::FixWallGran** wall) const;
   double current_time() const;
+  void update_derived();
   void write_files();
   void write_mesh_file(const MeshModuleSiem& module, const std::string& path) const;
   std::string file_name(const std::string& mesh_id) const;
