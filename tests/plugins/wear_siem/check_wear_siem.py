@@ -9,7 +9,8 @@ spring-dashpot + Coulomb law integrated on its own at a 10x finer step), analyti
 (ranks, restart).
 
   oblique    E_shear of one oblique impact (sticking and gross-sliding cases) vs the reference, 1 %;
-             W = E_shear/(k p) in the CSV and thermo; impacts = 1.
+             W = E_shear/(k p) in the CSV and thermo; impacts = 1; unchanged when compute
+             wall/gran/local re-evaluates the contacts.
   normal     head-on impact: E_shear < 1e-12 J; rebound ratio = analytic e(gamma_n) within 1 %.
   conditions eq. 28's conditions: rolling without slip gives E_shear ~ 0 while sliding under
              gravity gives the analytic Coulomb work; a spinning sphere hitting head-on slips, but
@@ -252,6 +253,13 @@ def check_oblique(args):
         check(header == ["tri", "cx_m", "cy_m", "cz_m", "nx", "ny", "nz", "area_m2", "E_shear_J",
                          "W_m3", "impacts", "rate_m_s", "mass_rate_kg_m2_s"],
               f"{label}: CSV columns")
+        # compute wall/gran/local re-evaluates every contact (with zero force) when it is invoked:
+        # those passes must not count.
+        local = ("compute cwl all wall/gran/local id force\n"
+                 "dump dl all local 50 contacts_*.txt c_cwl[1] c_cwl[2] c_cwl[3] c_cwl[4]\n")
+        _, (_, _, rows_cwl), _ = run_case(args, [sphere_at(0, vx, vz)], steps, extra=local)
+        check(rows_cwl[0]["E_shear_J"] == e_fix and rows_cwl[0]["impacts"] == 1,
+              f"{label}: same E_shear and impacts with compute wall/gran/local dumped every 50 steps")
 
 
 def check_normal(args):
