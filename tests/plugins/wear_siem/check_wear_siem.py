@@ -23,7 +23,8 @@ spring-dashpot + Coulomb law integrated on its own at a 10x finer step), analyti
              roof), one CSV each, thermo totals over both.
   mpi        a row of impacts, mesh across the 2-rank boundary (one contact on a ghost triangle):
              per-triangle E_shear equal on 1 and 2 ranks within 1e-9, impacts identical; the
-             2-rank mesh dump holds every triangle once.
+             2-rank mesh dump holds every triangle once; a sphere that changes rank in mid-contact
+             keeps its contact state (one impact, same E_shear).
   restart    run split by write_restart/read_restart (contact under way at the split) equals the
              straight run per triangle within 1e-9 (E_shear) and exactly (impacts).
   lifecycle  `unfix` of the fix between runs and defining it again (also replacing it by ID):
@@ -461,6 +462,17 @@ def check_mpi(args):
     check(a[4]["impacts"] == 2, "triangle 4 got both of its impacts (one via the ghost copy)")
     check(rel(t2[-1][3], t1[-1][3]) < 1e-9 and t2[-1][5] == t1[-1][5] == 9,
           "thermo totals equal on 1 and 2 ranks, 9 impacts")
+    # A sphere that crosses the rank boundary x = 0 while in contact (re-neighbouring, hence
+    # migration, every step): its contact state migrates with it, still one impact.
+    crossing = [(-2.0e-5, -0.004, RADIUS + GAP, 3.0, 0.0, -1.0, 0.0, 0.0, 0.0)]
+    every_step = "neigh_modify every 1 delay 0 check no\n"
+    _, (_, _, c1), _ = run_case(args, crossing, 2000, extra=every_step)
+    _, (_, _, c2), _ = run_case(args, crossing, 2000, procs=2, extra=every_step)
+    e1, e2 = by_tri(c1)[4], by_tri(c2)[4]
+    check(e1["E_shear_J"] > 0 and rel(e2["E_shear_J"], e1["E_shear_J"]) < 1e-9 and
+          e1["impacts"] == e2["impacts"] == 1,
+          f"sphere migrating to the other rank mid-contact: E_shear {e1['E_shear_J']:.9e} / "
+          f"{e2['E_shear_J']:.9e} J, impacts {e1['impacts']:g}/{e2['impacts']:g}")
 
 
 def check_restart(args):
