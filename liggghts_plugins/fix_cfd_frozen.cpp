@@ -22,6 +22,7 @@
 #include "error.h"
 #include "fix_gravity.h"
 #include "fix_property_atom.h"
+#include "force.h"
 #include "memory.h"
 #include "modify.h"
 #include "physics/buoyancy.h"
@@ -283,6 +284,7 @@ void FixCfdFrozen::post_force(int) {
   double** torque = atom->torque;
   const double* radius = atom->radius;
   const int* mask = atom->mask;
+  const int* type = atom->type;
   const int nlocal = atom->nlocal;
   double* hint = hint_->vector_atom;
 
@@ -308,6 +310,9 @@ void FixCfdFrozen::post_force(int) {
     hint[i] = static_cast<double>(h);
 
     const double d = 2.0 * radius[i];
+    // Coarse-graining ratio alpha (MODEL.md eqs. 31-34): LIGGGHTS' per-type factor, 1 unless a
+    // coarse-graining command set it; the correlations then act on the originals d/alpha.
+    const double alpha = force->cg(type[i]);
     const Vec3 slip = gas.U - Vec3{v[i][0], v[i][1], v[i][2]};
     const Vec3 rotation =
         spin ? 0.5 * gas.vorticity - Vec3{omega[i][0], omega[i][1], omega[i][2]} : Vec3{0, 0, 0};
@@ -315,11 +320,14 @@ void FixCfdFrozen::post_force(int) {
     const Vec3 zero{0.0, 0.0, 0.0};
     const Vec3 drag = options_.drag == CfdFrozenOptions::Drag::Off
                           ? zero
-                          : ph::drag_force(law, slip, d, rho_, mu_);
-    const Vec3 lift = options_.lift ? ph::saffman_mei_lift_force(slip, gas.vorticity, d, rho_, mu_) : zero;
-    const Vec3 magnus = options_.magnus ? ph::oesterle_dinh_lift_force(slip, rotation, d, rho_, mu_) : zero;
-    const Vec3 buoy = options_.buoyancy ? ph::buoyancy_force(g, d, rho_) : zero;
-    const Vec3 fluid_torque = options_.torque ? ph::rotational_torque(rotation, d, rho_, mu_) : zero;
+                          : ph::drag_force(law, slip, d, rho_, mu_, alpha);
+    const Vec3 lift =
+        options_.lift ? ph::saffman_mei_lift_force(slip, gas.vorticity, d, rho_, mu_, alpha) : zero;
+    const Vec3 magnus =
+        options_.magnus ? ph::oesterle_dinh_lift_force(slip, rotation, d, rho_, mu_, alpha) : zero;
+    const Vec3 buoy = options_.buoyancy ? ph::buoyancy_force(g, d, rho_, alpha) : zero;
+    const Vec3 fluid_torque =
+        options_.torque ? ph::rotational_torque(rotation, d, rho_, mu_, alpha) : zero;
 
     const Vec3 total = drag + lift + magnus + buoy;
     if (!std::isfinite(total[0] + total[1] + total[2] + fluid_torque[0] + fluid_torque[1] +
