@@ -98,6 +98,16 @@ void MeshModuleSiem::pre_force(int) {
   accumulating_ = current_time() > settings_.start_time;
 }
 
+bool MeshModuleSiem::contact_begins(int ip) {
+  if (contact_state_ == nullptr) return false;
+  // Steps are stored as doubles: exact for any step count below 2^53.
+  double& last_touch = contact_state_->vector_atom[ip];
+  const auto now = static_cast<double>(update->ntimestep);
+  const bool begins = last_touch != now && last_touch != now - 1.0;
+  last_touch = now;
+  return begins;
+}
+
 void MeshModuleSiem::add_particle_contribution(int ip, double* frc, double* delta, int iTri,
                                                double* v_wall) {
   if (!in_step_) return;                  // setup force pass
@@ -106,13 +116,7 @@ void MeshModuleSiem::add_particle_contribution(int ip, double* frc, double* delt
 
   // Impact bookkeeping runs also before the window opens, so that a contact already under way
   // at `start` is not counted as a new impact.
-  const bool begins = contact_state_ != nullptr && [&] {
-    double& last = contact_state_->vector_atom[ip];
-    const auto now = static_cast<double>(update->ntimestep);
-    const bool new_contact = last != now && last != now - 1.0;
-    last = now;
-    return new_contact;
-  }();
+  const bool begins = contact_begins(ip);
   if (!accumulating_) return;
   if (begins) (*impacts_step_)(iTri) += 1.0;
 

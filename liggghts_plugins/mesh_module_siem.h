@@ -84,6 +84,8 @@ class MeshModuleSiem : public LAMMPS_NS::MeshModule {
  private:
   LAMMPS_NS::ScalarContainer<double>* element_property(const char* name, const char* comm);
   double current_time() const;
+  // Records that particle ip touches the mesh in this step; true if it did not in the previous.
+  bool contact_begins(int ip);
 
   LAMMPS_NS::FixWallGran* wall_;
   SiemSettings settings_;
