@@ -39,18 +39,26 @@ using LAMMPS_NS::FixWallGran;
 // that it sees the force on the particle.
 constexpr const char* kStressModule = "stress";
 
-// Keywords after the mesh list, with what they take (for the error text and the doc page).
+// Keywords after the mesh list and what their value is (used in the error messages; the doc
+// page's keyword table says the same).
 struct Keyword {
   const char* name;
-  const char* help;
+  const char* value;
 };
 constexpr Keyword kKeywords[] = {
-    {"flow_pressure", "P: the wall's plastic flow pressure [Pa], > 0 (required)"},
-    {"k", "K: the factor of eq. 27, W = E_shear/(K p) [-], > 0 (default 4.0)"},
-    {"start", "T: simulated time at which accumulation begins [s], >= 0 (default 0)"},
-    {"wall_density", "RHO: wall density [kg/m3], > 0, for the mass-loss rate (default: none)"},
-    {"file", "PATH every N: per-triangle CSV every N steps"},
+    {"flow_pressure", "the wall's plastic flow pressure p [Pa], > 0 (required)"},
+    {"k", "the factor K of eq. 27, W = E_shear/(K p) [-], > 0 (default 4.0)"},
+    {"start", "simulated time at which accumulation begins [s], >= 0 (default 0)"},
+    {"wall_density", "wall density [kg/m3], > 0, for the mass-loss rate (default: none)"},
+    {"file", "PATH every N: per-triangle CSV every N steps (N integer > 0)"},
 };
+
+const char* value_help(const std::string& name) {
+  for (const Keyword& k : kKeywords) {
+    if (name == k.name) return k.value;
+  }
+  return "";
+}
 
 std::string allowed_keywords() {
   std::string list;
@@ -109,13 +117,15 @@ FixWearSiem::~FixWearSiem() {
 }
 
 void FixWearSiem::parse(int narg, char** arg) {
-  auto number = [&](int i, const char* what) {
-    if (i >= narg) fail(std::string("keyword '") + arg[i - 1] + "' needs a value: " + what);
+  // The number arg[i], the value of keyword `key` (default: the word before it).
+  auto number = [&](int i, const char* key = nullptr) {
+    if (key == nullptr) key = arg[i - 1];
+    if (i >= narg) fail(std::string("keyword '") + key + "' needs a value: " + value_help(key));
     char* end = nullptr;
     errno = 0;
     const double value = std::strtod(arg[i], &end);
     if (end == arg[i] || *end != '\0' || errno == ERANGE || !std::isfinite(value)) {
-      fail(std::string(arg[i - 1]) + " expects a number (" + what + "), got '" + arg[i] + "'");
+      fail(std::string(key) + " expects a number (" + value_help(key) + "), got '" + arg[i] + "'");
     }
     return value;
   };
@@ -132,34 +142,34 @@ void FixWearSiem::parse(int narg, char** arg) {
   while (i < narg) {
     const std::string key = arg[i];
     if (key == "flow_pressure") {
-      settings_.flow_pressure = number(i + 1, "the wall's plastic flow pressure p [Pa], > 0");
+      settings_.flow_pressure = number(i + 1);
       if (!(settings_.flow_pressure > 0.0)) {
         fail(std::string("flow_pressure must be > 0 Pa, got '") + arg[i + 1] + "'");
       }
       have_flow_pressure_ = true;
       i += 2;
     } else if (key == "k") {
-      settings_.k = number(i + 1, "the factor of eq. 27 [-], > 0");
+      settings_.k = number(i + 1);
       if (!(settings_.k > 0.0)) fail(std::string("k must be > 0, got '") + arg[i + 1] + "'");
       i += 2;
     } else if (key == "start") {
-      settings_.start_time = number(i + 1, "simulated time [s], >= 0");
+      settings_.start_time = number(i + 1);
       if (settings_.start_time < 0.0) {
         fail(std::string("start must be >= 0 s, got '") + arg[i + 1] + "'");
       }
       i += 2;
     } else if (key == "wall_density") {
-      settings_.wall_density = number(i + 1, "wall density [kg/m3], > 0");
+      settings_.wall_density = number(i + 1);
       if (!(settings_.wall_density > 0.0)) {
         fail(std::string("wall_density must be > 0 kg/m3, got '") + arg[i + 1] + "'");
       }
       i += 2;
     } else if (key == "file") {
       if (i + 3 >= narg || std::strcmp(arg[i + 2], "every") != 0) {
-        fail("'file' takes 'PATH every N' (N: steps between writes, > 0)");
+        fail(std::string("'file' takes ") + value_help("file"));
       }
       file_path_ = arg[i + 1];
-      const double every = number(i + 3, "steps between writes, integer > 0");
+      const double every = number(i + 3, "file");
       if (!(every >= 1.0) || every != std::floor(every) || every > 1e9) {
         fail(std::string("file ... every N needs an integer N > 0, got '") + arg[i + 3] + "'");
       }
@@ -170,7 +180,7 @@ void FixWearSiem::parse(int narg, char** arg) {
     }
   }
   if (!have_flow_pressure_) {
-    fail("keyword 'flow_pressure' is required (the wall's plastic flow pressure p [Pa], > 0)");
+    fail(std::string("keyword 'flow_pressure' is required: ") + value_help("flow_pressure"));
   }
 }
 

@@ -549,7 +549,11 @@ def check_errors(args):
          "unknown keyword 'colour'; allowed after the mesh list: flow_pressure, k, start, "
          "wall_density, file"),
         ("file without every", "fix wear all wear/siem mesh wall flow_pressure 1e9 file a.csv\n",
-         "'file' takes 'PATH every N'"),
+         "'file' takes PATH every N"),
+        ("file every 0", "fix wear all wear/siem mesh wall flow_pressure 1e9 file a.csv every 0\n",
+         "file ... every N needs an integer N > 0, got '0'"),
+        ("k not positive", "fix wear all wear/siem mesh wall flow_pressure 1e9 k 0\n",
+         "k must be > 0, got '0'"),
         ("no mesh", "fix wear all wear/siem flow_pressure 1e9\n", "expected 'mesh MESHID"),
         ("two fixes on one mesh", "fix wear all wear/siem mesh wall flow_pressure 1e9\n"
          "fix wear2 all wear/siem mesh wall flow_pressure 1e9\n", "mesh 'wall' already has a fix wear/siem"),
