@@ -26,3 +26,11 @@ add_dependencies(erodem_field_tests foam2h5)
 gtest_discover_tests(erodem_field_tests
   PROPERTIES LABELS fast FIXTURES_REQUIRED field_bend90
              ENVIRONMENT "WM_PROJECT_DIR=/usr/share/openfoam")
+
+# Slow: needs a solved run (default /work/runs/ubend-default, or ERODEM_SOLVED_RUN) and runs
+# OpenFOAM's postProcess on a copy of it.
+add_executable(erodem_field_slow_tests test_openfoam_sampling.cpp)
+target_link_libraries(erodem_field_slow_tests PRIVATE erodem_field GTest::gtest_main)
+target_compile_definitions(erodem_field_slow_tests PRIVATE ERODEM_BEND90_DIR="${BEND90_DIR}")
+gtest_discover_tests(erodem_field_slow_tests
+  PROPERTIES LABELS slow ENVIRONMENT "WM_PROJECT_DIR=/usr/share/openfoam")
