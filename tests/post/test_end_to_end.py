@@ -101,7 +101,10 @@ class BallisticUBend(unittest.TestCase):
 
         # Centres across the section, kept away from 3-degree bin edges by > 0.3 deg so that a
         # flat facet's offset from the torus cannot move the contact to the next station.
-        spheres, expect = [], np.zeros(60, dtype=int)
+        # The contact's circumferential angle is phi = asin(z0 / (a - r)): z0 = 0 hits the extrados
+        # line (phi = 0, inside the 30-deg band); z0 = -0.4 and 0.5 x lim give about -23 and
+        # +29 deg, outside it (and outside the 11.25-deg mesh cells that touch the band).
+        spheres, expect, expect_extr = [], np.zeros(60, dtype=int), np.zeros(60, dtype=int)
         lim = a - 1.5 * RADIUS
         for y0 in np.linspace(-0.8 * lim, lim, 10):
             for z0 in (-0.4 * lim, 0.0, 0.5 * lim):
@@ -112,6 +115,7 @@ class BallisticUBend(unittest.TestCase):
                     continue
                 spheres.append((s - SPEED * T_HIT, y0, z0))
                 expect[int(theta // 3.0)] += 1
+                expect_extr[int(theta // 3.0)] += z0 == 0.0
         self.assertGreater(len(spheres), 15)
         self.assertTrue(np.all(np.array(spheres)[:, 0] > -0.8))       # inside the inlet leg
 
@@ -137,6 +141,7 @@ class BallisticUBend(unittest.TestCase):
         if not np.array_equal(got, expect):
             self.keep = True
         np.testing.assert_array_equal(got, expect, err_msg=f"impacts per bin; case in {case}")
+        np.testing.assert_array_equal(cv["extrados_impacts"].astype(int), expect_extr)
         self.assertEqual(summary["impacts"], len(spheres))
         self.assertEqual(float(np.sum(lg["wall_W_m3"])), 0.0)
         # Oblique sliding impacts with friction 0.3 remove material: SIEM wear in the bend.
