@@ -64,6 +64,11 @@ class AllTemplatesMesh(unittest.TestCase):
         for c in self.cases:
             self.assertEqual(c.run.returncode, 0, c.run.stdout + c.run.stderr)
             self.assertIn("Mesh OK.", read_text(os.path.join(c.dir, "logs", "checkMesh.log")))
+            # the count the generator plans (and prints) is the one blockMesh makes
+            summary = json.loads(read_text(os.path.join(c.dir, "logs", "mesh.json")))
+            n = foam_header_count(os.path.join(c.dir, "foam", "constant", "polyMesh", "owner"),
+                                  "nCells")
+            self.assertEqual(summary["planned_cells"], n)
 
     def test_patch_names(self):
         for c in self.cases:
