@@ -1,10 +1,6 @@
 // Access to FixMeshSurface's private module table (see mesh_module_injection.h for why).
 //
-// Same idiom as private_access.h (explicit instantiation may name private members,
-// [temp.explicit]), kept in this one translation unit: private_access.h holds its explicit
-// instantiations in the header and is included by style_registry.cpp only, so including it here
-// too would instantiate them twice. The member types are spelled out to match the installed
-// fix_mesh_surface.h exactly; a mismatch is a compile error.
+// The private members themselves are reached in private_access.cpp (the one such place).
 #include "mesh_module_injection.h"
 
 #include <algorithm>
@@ -13,32 +9,16 @@
 
 #include "fix_mesh_surface.h"
 #include "mesh_module.h"
+#include "private_access.h"
 
 namespace erodem::plugins {
 namespace {
 
-template <typename Tag, typename Tag::type Member>
-struct Steal {
-  friend typename Tag::type get(Tag) { return Member; }
-};
-
-struct ActiveModules {
-  using type = std::map<std::string, LAMMPS_NS::MeshModule*> LAMMPS_NS::FixMeshSurface::*;
-  friend type get(ActiveModules);
-};
-struct ModuleOrder {
-  using type = std::vector<std::string> LAMMPS_NS::FixMeshSurface::*;
-  friend type get(ModuleOrder);
-};
-
-template struct Steal<ActiveModules, &LAMMPS_NS::FixMeshSurface::active_mesh_modules>;
-template struct Steal<ModuleOrder, &LAMMPS_NS::FixMeshSurface::mesh_module_order>;
-
 std::map<std::string, LAMMPS_NS::MeshModule*>& modules(LAMMPS_NS::FixMeshSurface& mesh) {
-  return mesh.*get(ActiveModules{});
+  return private_access::mesh_modules(mesh);
 }
 std::vector<std::string>& order(LAMMPS_NS::FixMeshSurface& mesh) {
-  return mesh.*get(ModuleOrder{});
+  return private_access::mesh_module_order(mesh);
 }
 
 }  // namespace

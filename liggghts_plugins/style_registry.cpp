@@ -1,5 +1,5 @@
 // Puts the plugin-style table (erodem_styles.cpp) into LIGGGHTS' style maps and prints it for
-// `erodem -h`. The only user of private_access.h.
+// `erodem -h`. The maps are reached through private_access.h.
 #include "style_registry.h"
 
 #include <string>

@@ -1,0 +1,77 @@
+// The one place where erodem reaches non-public members of LIGGGHTS 3.8 (why: private_access.h).
+//
+// How: C++ does not apply access checking to names used in an explicit template instantiation
+// ([temp.explicit]). Instantiating Steal<Tag, &Class::member> therefore compiles for a private
+// member, and defines the friend function get(Tag), which returns the member pointer; the
+// accessors below call it. Nothing in the library is modified. The member types are spelled out
+// to match the installed headers exactly, so a mismatch is a compile error, not undefined
+// behaviour. Each instantiation must exist once in the program: keep them in this file only.
+#include "private_access.h"
+
+#include "fix_mesh_surface.h"
+#include "input.h"
+#include "lammps.h"
+#include "mesh_module.h"
+#include "modify.h"
+
+namespace erodem::plugins::private_access {
+namespace {
+
+template <typename Tag, typename Tag::type Member>
+struct Steal {
+  friend typename Tag::type get(Tag) { return Member; }
+};
+
+struct ModifyFixMap {
+  using type = std::map<std::string, FixCreator>* LAMMPS_NS::Modify::*;
+  friend type get(ModifyFixMap);
+};
+struct ModifyComputeMap {
+  using type = std::map<std::string, ComputeCreator>* LAMMPS_NS::Modify::*;
+  friend type get(ModifyComputeMap);
+};
+struct InputCommandMap {
+  using type = std::map<std::string, CommandCreator>* LAMMPS_NS::Input::*;
+  friend type get(InputCommandMap);
+};
+struct LammpsHelp {
+  using type = void (LAMMPS_NS::LAMMPS::*)();
+  friend type get(LammpsHelp);
+};
+struct MeshModules {
+  using type = std::map<std::string, LAMMPS_NS::MeshModule*> LAMMPS_NS::FixMeshSurface::*;
+  friend type get(MeshModules);
+};
+struct MeshModuleOrder {
+  using type = std::vector<std::string> LAMMPS_NS::FixMeshSurface::*;
+  friend type get(MeshModuleOrder);
+};
+
+}  // namespace
+
+template struct Steal<ModifyFixMap, &LAMMPS_NS::Modify::fix_map>;
+template struct Steal<ModifyComputeMap, &LAMMPS_NS::Modify::compute_map>;
+template struct Steal<InputCommandMap, &LAMMPS_NS::Input::command_map>;
+template struct Steal<LammpsHelp, &LAMMPS_NS::LAMMPS::help>;
+template struct Steal<MeshModules, &LAMMPS_NS::FixMeshSurface::active_mesh_modules>;
+template struct Steal<MeshModuleOrder, &LAMMPS_NS::FixMeshSurface::mesh_module_order>;
+
+std::map<std::string, FixCreator>& fix_map(LAMMPS_NS::Modify& modify) {
+  return *(modify.*get(ModifyFixMap{}));
+}
+std::map<std::string, ComputeCreator>& compute_map(LAMMPS_NS::Modify& modify) {
+  return *(modify.*get(ModifyComputeMap{}));
+}
+std::map<std::string, CommandCreator>& command_map(LAMMPS_NS::Input& input) {
+  return *(input.*get(InputCommandMap{}));
+}
+void print_liggghts_help(LAMMPS_NS::LAMMPS& lmp) { (lmp.*get(LammpsHelp{}))(); }
+
+std::map<std::string, LAMMPS_NS::MeshModule*>& mesh_modules(LAMMPS_NS::FixMeshSurface& mesh) {
+  return mesh.*get(MeshModules{});
+}
+std::vector<std::string>& mesh_module_order(LAMMPS_NS::FixMeshSurface& mesh) {
+  return mesh.*get(MeshModuleOrder{});
+}
+
+}  // namespace erodem::plugins::private_access
