@@ -49,6 +49,8 @@ double proc_status_mib(const char* key) {
   return -1;
 }
 
+constexpr int kRepeats = 3;
+
 struct Options {
   std::string path;
   int particles = 10000, steps = 100;
@@ -180,6 +182,21 @@ int main(int argc, char** argv) {
         }
       return sum;
     };
+    // Same, with FrozenField::prefetch() a few particles ahead (what a caller can do cheaply).
+    constexpr std::size_t kAhead = 8;
+    auto step_major_prefetch = [&](const std::vector<std::size_t>& order, std::size_t i0, std::size_t i1) {
+      std::vector<Hint> hints(np, kNoHint);
+      GasSample g;
+      double sum = 0;
+      for (std::size_t s = 0; s < ns; ++s)
+        for (std::size_t i = i0; i < i1; ++i) {
+          if (i + kAhead < i1) field->prefetch(hints[order[i + kAhead]]);
+          const std::size_t p = order[i];
+          field->sample(pos[s * np + p], hints[p], g);
+          sum += g.U[0] + g.U[1] + g.U[2];
+        }
+      return sum;
+    };
     auto particle_major = [&](const std::vector<std::size_t>& order, std::size_t i0, std::size_t i1) {
       GasSample g;
       double sum = 0;
@@ -195,11 +212,15 @@ int main(int argc, char** argv) {
     double sum1 = 0;
     auto report = [&](const char* label, auto&& kernel, const std::vector<std::size_t>& order) {
       const double n = static_cast<double>(np * ns);
-      auto w1 = Clock::now();
-      double c1 = thread_cpu_seconds();
-      sum1 += kernel(order, 0, np);
-      c1 = thread_cpu_seconds() - c1;
-      const double w1s = seconds_since(w1);
+      // Best of kRepeats: other processes on the machine perturb single runs.
+      double c1 = 1e30, w1s = 1e30;
+      for (int r = 0; r < kRepeats; ++r) {
+        auto w1 = Clock::now();
+        double c = thread_cpu_seconds();
+        sum1 += kernel(order, 0, np);
+        c1 = std::min(c1, thread_cpu_seconds() - c);
+        w1s = std::min(w1s, seconds_since(w1));
+      }
       // Two threads (the machine's two cores), each half of the particles.
       double s0 = 0, s1 = 0, ca = 0, cb = 0;
       auto w2 = Clock::now();
@@ -217,6 +238,8 @@ int main(int argc, char** argv) {
     report("particle after particle", particle_major, sorted);
     report("step-major, particles cell-sorted", step_major, sorted);
     report("step-major, random particle order", step_major, shuffled);
+    report("step-major, cell-sorted, prefetch", step_major_prefetch, sorted);
+    report("step-major, random, prefetch", step_major_prefetch, shuffled);
 
     // Cold: the same positions in shuffled order, no hint (global search through the bin grid).
     std::vector<Vec3> cold(pos.begin(), pos.begin() + std::min<std::size_t>(pos.size(), 500000));

@@ -51,6 +51,10 @@ class FrozenField {
   // Const and free of shared mutable state: safe to call from several threads.
   virtual Location sample(const Vec3& x, Hint& hint, GasSample& out) const = 0;
 
+  // Optional: asks the CPU to fetch what sample() will read for `hint`. A caller looping over many
+  // particles may call it a few particles ahead to hide memory latency; results are unchanged.
+  virtual void prefetch(Hint /*hint*/) const {}
+
   virtual double density() const = 0;    // rho [kg/m3]
   virtual double viscosity() const = 0;  // dynamic viscosity mu [Pa s]
   virtual bool has_vorticity() const = 0;

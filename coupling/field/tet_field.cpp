@@ -39,15 +39,15 @@ TetField::TetField(const FieldData& d, const std::string& origin)
   build_tets(m);
 
   // Value table: mesh points first, then cell centres.
-  values_.assign(static_cast<std::size_t>(kValuesPerVertex) * (np + nc), 0.0);
+  values_.assign(static_cast<std::size_t>(np + nc), VertexValues{});
   auto fill = [&](const FieldArray* f, int offset) {
     if (!f) return;
     const int nk = f->components;
     for (std::int64_t p = 0; p < np; ++p)
-      for (int k = 0; k < nk; ++k) values_[kValuesPerVertex * p + offset + k] = f->point[nk * p + k];
+      for (int k = 0; k < nk; ++k) values_[p].v[offset + k] = f->point[nk * p + k];
     for (std::int64_t c = 0; c < nc; ++c)
       for (int k = 0; k < nk; ++k)
-        values_[kValuesPerVertex * (np + c) + offset + k] = f->cell[nk * c + k];
+        values_[np + c].v[offset + k] = f->cell[nk * c + k];
   };
   const FieldArray* vort = d.find("vorticity");
   const FieldArray* k = d.find("k");
@@ -246,10 +246,10 @@ Location TetField::sample(const Vec3& x, Hint& hint, GasSample& out) const {
   }
   hint = t;
   const Tet& tet = tets_[t];
-  const double* v0 = &values_[kValuesPerVertex * static_cast<std::size_t>(tet.v[0])];
-  const double* v1 = &values_[kValuesPerVertex * static_cast<std::size_t>(tet.v[1])];
-  const double* v2 = &values_[kValuesPerVertex * static_cast<std::size_t>(tet.v[2])];
-  const double* v3 = &values_[kValuesPerVertex * static_cast<std::size_t>(tet.v[3])];
+  const double* v0 = values_[static_cast<std::size_t>(tet.v[0])].v;
+  const double* v1 = values_[static_cast<std::size_t>(tet.v[1])].v;
+  const double* v2 = values_[static_cast<std::size_t>(tet.v[2])].v;
+  const double* v3 = values_[static_cast<std::size_t>(tet.v[3])].v;
   double r[kValuesPerVertex];
   for (int k = 0; k < kValuesPerVertex; ++k)
     r[k] = l[0] * v0[k] + l[1] * v1[k] + l[2] * v2[k] + l[3] * v3[k];
@@ -269,7 +269,7 @@ std::int64_t TetField::cell_of(Hint tet) const {
 
 std::size_t TetField::memory_bytes() const {
   return tets_.capacity() * sizeof(Tet) + cell_tets_.capacity() * sizeof(std::int32_t) +
-         cell_boxes_.capacity() * sizeof(double) + values_.capacity() * sizeof(double) +
+         cell_boxes_.capacity() * sizeof(double) + values_.capacity() * sizeof(VertexValues) +
          (bins_.offsets.capacity() + bins_.cells.capacity()) * sizeof(std::int64_t);
 }
 

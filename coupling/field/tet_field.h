@@ -39,6 +39,12 @@ class TetField final : public FrozenField {
   std::int64_t walk(const Vec3& x, std::int64_t start, std::array<double, 4>& weights) const;
   std::int64_t cell_of(Hint tet) const;  // owning cell of a tet (a hint), -1 if invalid
   std::int64_t n_tets() const { return static_cast<std::int64_t>(tets_.size()); }
+  void prefetch(Hint hint) const override {
+    if (hint < 0 || hint >= n_tets()) return;
+    const char* t = reinterpret_cast<const char*>(&tets_[static_cast<std::size_t>(hint)]);
+    __builtin_prefetch(t);
+    __builtin_prefetch(t + 64);
+  }
   bool has_turbulence() const { return has_turbulence_; }  // k and epsilon present
   std::size_t memory_bytes() const;  // heap held by the decomposition, values and bins
 
@@ -64,7 +70,11 @@ class TetField final : public FrozenField {
   std::vector<Tet> tets_;
   std::vector<std::int32_t> cell_tets_;  // CSR: tets of cell c in [cell_tets_[c], [c+1])
   std::vector<double> cell_boxes_;       // 6 per cell: min xyz, max xyz [m]
-  std::vector<double> values_;           // kValuesPerVertex per value-table vertex
+  // One cache line per value-table vertex (the four gathers of an interpolation are 4 lines).
+  struct alignas(64) VertexValues {
+    double v[kValuesPerVertex];
+  };
+  std::vector<VertexValues> values_;
   CellBins bins_;
   Vec3 bounds_min_{}, bounds_max_{};
   double rho_ = 0, nu_ = 0;
