@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <type_traits>
@@ -290,8 +291,11 @@ void validate(const FieldData& d, const std::string& what) {
 void write_field_h5(const std::string& path, const FieldData& d) {
   validate(d, path);
   H5::Exception::dontPrint();
+  // Written next to the target and renamed at the end, so a failed export never leaves a
+  // half-written field.h5 that looks newer than its case.
+  const std::string partial = path + ".partial";
   try {
-    H5::H5File file(path, H5F_ACC_TRUNC);
+    H5::H5File file(partial, H5F_ACC_TRUNC);
     write_str_attr(file, "schema", kSchemaName);
     write_int_attr(file, "schema_version", kSchemaVersion);
     write_str_attr(file, "source_case", d.source_case);
@@ -349,8 +353,14 @@ void write_field_h5(const std::string& path, const FieldData& d) {
         write_str_attr(p, "note", f.note);
       }
     }
+    file.close();
   } catch (const H5::Exception& e) {
+    std::remove(partial.c_str());
     throw FieldError(path + ": cannot write field file: " + e.getDetailMsg());
+  }
+  if (std::rename(partial.c_str(), path.c_str()) != 0) {
+    std::remove(partial.c_str());
+    throw FieldError(path + ": cannot write field file (rename from " + partial + " failed)");
   }
 }
 

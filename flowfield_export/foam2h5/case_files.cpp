@@ -70,8 +70,10 @@ std::vector<TimeDir> list_time_dirs(const std::string& case_dir) {
 TimeDir select_time(const std::string& case_dir, std::optional<double> requested) {
   const std::vector<TimeDir> times = list_time_dirs(case_dir);
   if (times.empty())
-    throw CaseError("case '" + case_dir + "' has no time directory (0/, 100/, ...): "
-                    "nothing to export (run the solver first)");
+    throw CaseError("case '" + case_dir + "' has no time directory (0/, 100/, ...): " +
+                    (fs::is_directory(case_dir + "/processor0")
+                         ? std::string("it is decomposed (run reconstructPar first)")
+                         : std::string("nothing to export (run the solver first)")));
   if (!requested) return times.back();
   for (const TimeDir& t : times)
     if (std::fabs(t.value - *requested) <= kTimeMatchTolerance * std::max(1.0, std::fabs(t.value)))

@@ -89,8 +89,11 @@ int convert(const Options& o) {
   std::string case_dir = o.case_dir;
   while (case_dir.size() > 1 && case_dir.back() == '/') case_dir.pop_back();
   field::FieldData data;
-  if (!std::filesystem::is_directory(case_dir))
+  if (!std::filesystem::exists(case_dir))
     throw f2h::CaseError("case directory '" + case_dir + "' does not exist");
+  if (!std::filesystem::is_directory(case_dir))
+    throw f2h::CaseError("case '" + case_dir + "' is not a directory (give the OpenFOAM case "
+                         "directory, not a file in it)");
   const f2h::TimeDir time = f2h::select_time(case_dir, o.time);
   const f2h::Transport gas = f2h::read_transport(case_dir, o.rho);
   f2h::read_foam_case(case_dir, time, data);

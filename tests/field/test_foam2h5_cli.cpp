@@ -63,6 +63,13 @@ void expect_one_line_error(const CliRun& r, std::initializer_list<std::string> w
 TEST(Foam2h5, MissingDirectory) {
   const CliRun r = run("/nonexistent/case -o /tmp/never.h5");
   expect_one_line_error(r, {"/nonexistent/case", "does not exist"});
+  const CliRun file = run(test::kBend90Dir + "/system/controlDict -o /tmp/never.h5");
+  expect_one_line_error(file, {"controlDict", "is not a directory"});
+}
+
+TEST(Foam2h5, UnwritableOutputLeavesNoFile) {
+  const CliRun r = run(test::kBend90Dir + " -o /nonexistent/dir/f.h5");
+  expect_one_line_error(r, {"/nonexistent/dir/f.h5", "cannot write field file"});
 }
 
 TEST(Foam2h5, NoTimeDirectory) {
