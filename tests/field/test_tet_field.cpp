@@ -209,6 +209,21 @@ TEST_F(Bend90, PointsOutsideTheGasAreOutsideWithZeroStateAndKeepTheHint) {
   }
 }
 
+TEST_F(Bend90, FarHintStillFindsThePoint) {
+  // Hint at the inlet, point at the outlet: the walk gives up (step limit or the bend's inner
+  // wall) and the global search must take over, with the same answer as a cold search.
+  Hint h = kNoHint;
+  GasSample s, cold;
+  ASSERT_EQ(field_->sample({0.06, -0.039, 0.0}, h, s), Location::Inside);
+  const Vec3 far{0.001, 0.06, 0.005};
+  Hint c = kNoHint;
+  ASSERT_EQ(field_->sample(far, h, s), Location::Inside);
+  ASSERT_EQ(field_->sample(far, c, cold), Location::Inside);
+  EXPECT_EQ(h, c);
+  EXPECT_EQ(s.U, cold.U);
+  EXPECT_LT(rel_err(s.U, LinearField{}.U(far)), kRelTol);
+}
+
 TEST_F(Bend90, InvalidHintFallsBackToGlobalSearch) {
   const Vec3 x{0.06, -0.02, 0.001};
   for (Hint bad : {Hint{-5}, Hint{tets().n_tets()}, Hint{1} << 40}) {
