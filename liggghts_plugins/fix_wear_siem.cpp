@@ -62,7 +62,8 @@ const char* value_help(const std::string& name) {
 
 std::string allowed_keywords() {
   std::string list;
-  for (const Keyword& k : kKeywords) list += (list.empty() ? "" : ", ") + std::string(k.name);
+  for (const Keyword& k : kKeywords)
+    list += (list.empty() ? "" : ", ") + std::string(k.name);
   return list;
 }
 
@@ -73,9 +74,9 @@ bool is_keyword(const char* word) {
 
 // Rows of the restart buffer and of the gathered output table (doubles).
 constexpr int kRestartFormat = 1;
-constexpr int kOutputColumns = 10;  // id, cx, cy, cz, nx, ny, nz, area, E, impacts
+constexpr int kOutputColumns = 10; // id, cx, cy, cz, nx, ny, nz, area, E, impacts
 
-}  // namespace
+} // namespace
 
 // ------------------------------------------------------------------------------------------------
 
@@ -108,12 +109,13 @@ FixWearSiem::FixWearSiem(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) : Fix(lmp
 FixWearSiem::~FixWearSiem() {
   // MeshModule's destructor is not virtual: delete through our own type. The modules were
   // detached in pre_delete when this fix was unfixed; at program end the meshes are gone.
-  for (MeshModuleSiem* module : modules_) delete module;
+  for (MeshModuleSiem* module : modules_)
+    delete module;
 }
 
 [[noreturn]] void FixWearSiem::fail(const std::string& message) const {
   error->all(FLERR, ("fix wear/siem: " + message).c_str());
-  std::abort();  // not reached: Error::all ends the run
+  std::abort(); // not reached: Error::all ends the run
 }
 
 void FixWearSiem::parse(int narg, char** arg) {
@@ -136,7 +138,8 @@ void FixWearSiem::parse(int narg, char** arg) {
          "wear/siem mesh MESHID [MESHID ...] flow_pressure P [k K] [start T] "
          "[wall_density RHO] [file PATH every N]");
   }
-  for (++i; i < narg && !is_keyword(arg[i]); ++i) mesh_ids_.emplace_back(arg[i]);
+  for (++i; i < narg && !is_keyword(arg[i]); ++i)
+    mesh_ids_.emplace_back(arg[i]);
   if (mesh_ids_.empty()) fail("'mesh' needs at least one mesh id (a fix mesh/surface ID)");
 
   while (i < narg) {
@@ -187,7 +190,8 @@ void FixWearSiem::parse(int narg, char** arg) {
 FixMeshSurface* FixWearSiem::find_wall_mesh(const std::string& mesh_id, FixWallGran** wall) const {
   LAMMPS_NS::Fix* fix = modify->find_fix_id(mesh_id.c_str());
   if (fix == nullptr) {
-    fail("mesh '" + mesh_id + "' not found; it must be the ID of a fix mesh/surface defined "
+    fail("mesh '" + mesh_id +
+         "' not found; it must be the ID of a fix mesh/surface defined "
          "before this fix");
   }
   auto* mesh = dynamic_cast<FixMeshSurface*>(fix);
@@ -206,8 +210,10 @@ FixMeshSurface* FixWearSiem::find_wall_mesh(const std::string& mesh_id, FixWallG
       }
     }
   }
-  fail("mesh '" + mesh_id + "' is not a wall mesh: no fix wall/gran lists it (define `fix ... "
-       "wall/gran ... mesh n_meshes N meshes " + mesh_id + " ...` before this fix)");
+  fail("mesh '" + mesh_id +
+       "' is not a wall mesh: no fix wall/gran lists it (define `fix ... "
+       "wall/gran ... mesh n_meshes N meshes " +
+       mesh_id + " ...` before this fix)");
 }
 
 int FixWearSiem::setmask() {
@@ -217,16 +223,20 @@ int FixWearSiem::setmask() {
 }
 
 void FixWearSiem::post_create_pre_restart() {
-  // Per particle, one scalar per mesh: the last step it touched that mesh (restart yes: a contact
-  // under way when the restart file was written is not counted again). Created here, not in the
-  // constructor, because LIGGGHTS puts fixes made during construction into the slot of this one.
-  constexpr const char* kNeverTouched = "-1.0e18";  // no step is adjacent to this one
+  // Per particle and mesh, its last contact (MeshModuleSiem::kState*: step, triangle, tangential
+  // force). Restart yes: a contact under way when the restart file was written is not counted
+  // again and keeps its force record. Created here, not in the constructor, because LIGGGHTS
+  // puts fixes made during construction into the slot of this one.
+  constexpr const char* kNeverTouched = "-1.0e18"; // no step is adjacent to this one
   for (size_t m = 0; m < modules_.size(); ++m) {
     std::string name = std::string("siem_contact_") + id + "_" + mesh_ids_[m];
-    std::vector<std::string> words = {name, "all", "property/atom", name, "scalar",
-                                      "yes", "no", "no", kNeverTouched};
+    std::vector<std::string> words = {name, "all", "property/atom", name, "vector", "yes",
+                                      "no", "no",  kNeverTouched,   "-1", "0",      "0",
+                                      "0"};
+    static_assert(MeshModuleSiem::kStateSize == 5, "defaults above: step, triangle, force");
     std::vector<char*> argv;
-    for (std::string& w : words) argv.push_back(&w[0]);
+    for (std::string& w : words)
+      argv.push_back(&w[0]);
     LAMMPS_NS::FixPropertyAtom* state =
         modify->add_fix_property_atom(static_cast<int>(argv.size()), argv.data(), style);
     modules_[m]->set_contact_state(state);
@@ -274,7 +284,8 @@ void FixWearSiem::post_run() {
 
 void FixWearSiem::update_derived() {
   const double now = current_time();
-  for (MeshModuleSiem* module : modules_) module->update_derived(now);
+  for (MeshModuleSiem* module : modules_)
+    module->update_derived(now);
 }
 
 double FixWearSiem::current_time() const {
@@ -287,7 +298,9 @@ void FixWearSiem::end_of_step() {
   if (file_every_ > 0 && update->ntimestep % file_every_ == 0) write_files();
 }
 
-double FixWearSiem::compute_scalar() { return compute_vector(0); }
+double FixWearSiem::compute_scalar() {
+  return compute_vector(0);
+}
 
 double FixWearSiem::compute_vector(int i) {
   double local[2] = {0.0, 0.0};
@@ -298,10 +311,14 @@ double FixWearSiem::compute_vector(int i) {
   double total[2];
   MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, world);
   switch (i) {
-    case 0: return total[0];
-    case 1: return physics::siem_removed_volume(total[0], settings_.flow_pressure, settings_.k);
-    case 2: return total[1];
-    default: return 0.0;
+  case 0:
+    return total[0];
+  case 1:
+    return physics::siem_removed_volume(total[0], settings_.flow_pressure, settings_.k);
+  case 2:
+    return total[1];
+  default:
+    return 0.0;
   }
 }
 
@@ -405,14 +422,16 @@ void FixWearSiem::write_mesh_file(const MeshModuleSiem& module, const std::strin
     }
   }
   std::vector<double> all(std::max(total, 1));
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-              MPI_DOUBLE, 0, world);
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+              0, world);
 
   int ok = 1;
   if (comm->me == 0) {
     std::vector<const double*> rows;
-    for (int r = 0; r < total / kOutputColumns; ++r) rows.push_back(&all[r * kOutputColumns]);
-    std::sort(rows.begin(), rows.end(), [](const double* a, const double* b) { return a[0] < b[0]; });
+    for (int r = 0; r < total / kOutputColumns; ++r)
+      rows.push_back(&all[r * kOutputColumns]);
+    std::sort(rows.begin(), rows.end(),
+              [](const double* a, const double* b) { return a[0] < b[0]; });
 
     const SiemSettings& s = settings_;
     const double now = current_time();
@@ -426,7 +445,10 @@ void FixWearSiem::write_mesh_file(const MeshModuleSiem& module, const std::strin
         << "# flow_pressure_Pa = " << s.flow_pressure << "\n"
         << "# k = " << s.k << "\n"
         << "# wall_density_kg_m3 = ";
-    if (s.wall_density > 0.0) out << s.wall_density; else out << "nan";
+    if (s.wall_density > 0.0)
+      out << s.wall_density;
+    else
+      out << "nan";
     out << "\n# time = " << now << "\n"
         << "# step = " << update->ntimestep << "\n"
         << "# units: tri = global triangle id (STL order); c = centroid [m]; n = unit normal; "
@@ -438,9 +460,13 @@ void FixWearSiem::write_mesh_file(const MeshModuleSiem& module, const std::strin
       const double volume = physics::siem_removed_volume(r[8], s.flow_pressure, s.k);
       const double rate = window > 0.0 ? volume / (r[7] * window) : 0.0;
       out << static_cast<long>(r[0]);
-      for (int c = 1; c < 8; ++c) out << ',' << r[c];
+      for (int c = 1; c < 8; ++c)
+        out << ',' << r[c];
       out << ',' << r[8] << ',' << volume << ',' << static_cast<long>(r[9]) << ',' << rate << ',';
-      if (s.wall_density > 0.0) out << s.wall_density * rate; else out << "nan";
+      if (s.wall_density > 0.0)
+        out << s.wall_density * rate;
+      else
+        out << "nan";
       out << '\n';
     }
     ok = out.good() ? 1 : 0;
@@ -449,4 +475,4 @@ void FixWearSiem::write_mesh_file(const MeshModuleSiem& module, const std::strin
   if (!ok) fail("cannot write file '" + path + "'");
 }
 
-}  // namespace erodem::plugins
+} // namespace erodem::plugins

@@ -26,7 +26,7 @@
 namespace erodem::plugins {
 
 class FixWearSiem : public LAMMPS_NS::Fix {
- public:
+public:
   static constexpr const char* kStyle = "wear/siem";
 
   FixWearSiem(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
@@ -46,7 +46,7 @@ class FixWearSiem : public LAMMPS_NS::Fix {
   void write_restart(FILE* fp) override;
   void restart(char* buf) override;
 
- private:
+private:
   void parse(int narg, char** arg);
   LAMMPS_NS::FixMeshSurface* find_wall_mesh(const std::string& mesh_id,
                                             LAMMPS_NS::FixWallGran** wall) const;
@@ -60,11 +60,11 @@ class FixWearSiem : public LAMMPS_NS::Fix {
   SiemSettings settings_;
   bool have_flow_pressure_ = false;
   std::vector<std::string> mesh_ids_;
-  std::vector<MeshModuleSiem*> modules_;   // owned; detached from the meshes in pre_delete
+  std::vector<MeshModuleSiem*> modules_; // owned; detached from the meshes in pre_delete
   std::vector<bool> attached_;
-  std::vector<std::string> state_ids_;      // per mesh: fix property/atom, last-contact steps
-  std::string file_path_;                   // empty: no file output
+  std::vector<std::string> state_ids_; // per mesh: fix property/atom, last-contact steps
+  std::string file_path_;              // empty: no file output
   int file_every_ = 0;
 };
 
-}  // namespace erodem::plugins
+} // namespace erodem::plugins

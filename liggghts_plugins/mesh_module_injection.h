@@ -14,7 +14,7 @@
 namespace LAMMPS_NS {
 class FixMeshSurface;
 class MeshModule;
-}  // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 namespace erodem::plugins {
 
@@ -29,4 +29,4 @@ bool insert_mesh_module(LAMMPS_NS::FixMeshSurface& mesh, const std::string& name
 // Unregisters the module `name` (no-op if absent). Does not delete it.
 void remove_mesh_module(LAMMPS_NS::FixMeshSurface& mesh, const std::string& name);
 
-}  // namespace erodem::plugins
+} // namespace erodem::plugins

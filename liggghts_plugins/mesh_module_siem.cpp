@@ -35,9 +35,13 @@ constexpr const char* kMassRateName = "siem_mass_rate";
 constexpr const char* kEnergyStepName = "siem_energy_step";
 constexpr const char* kImpactsStepName = "siem_impacts_step";
 
-Vec3 to_vec(const double* a) { return {a[0], a[1], a[2]}; }
+Vec3 to_vec(const double* a) {
+  return {a[0], a[1], a[2]};
+}
 
-Vec3 tangential_part(const Vec3& a, const Vec3& n) { return a - physics::dot(a, n) * n; }
+Vec3 tangential_part(const Vec3& a, const Vec3& n) {
+  return a - physics::dot(a, n) * n;
+}
 
 // MeshModule's constructor takes the mesh fix's argument cursor by reference (stock modules parse
 // their keywords from the fix mesh/surface line); ours has no keywords there.
@@ -47,12 +51,11 @@ int& no_arguments() {
   return cursor;
 }
 
-}  // namespace
+} // namespace
 
 MeshModuleSiem::MeshModuleSiem(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::FixMeshSurface* fix_mesh_surface,
                                LAMMPS_NS::FixWallGran* wall, const SiemSettings& settings)
-    : MeshModule(lmp, no_arguments(), 0, nullptr, fix_mesh_surface),
-      wall_(wall),
+    : MeshModule(lmp, no_arguments(), 0, nullptr, fix_mesh_surface), wall_(wall),
       settings_(settings) {
   // Totals travel with their triangle between ranks (comm_exchange_borders); the per-step
   // increments are summed from ghost copies onto owners (comm_reverse).
@@ -62,7 +65,9 @@ MeshModuleSiem::MeshModuleSiem(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::FixMeshSurface
   impacts_step_ = element_property(kImpactsStepName, "comm_reverse");
   volume_ = element_property(kVolumeName, "comm_exchange_borders");
   rate_ = element_property(kRateName, "comm_exchange_borders");
-  if (settings_.wall_density > 0.0) mass_rate_ = element_property(kMassRateName, "comm_exchange_borders");
+  if (settings_.wall_density > 0.0) {
+    mass_rate_ = element_property(kMassRateName, "comm_exchange_borders");
+  }
 }
 
 LAMMPS_NS::ScalarContainer<double>* MeshModuleSiem::element_property(const char* name,
@@ -76,7 +81,8 @@ LAMMPS_NS::ScalarContainer<double>* MeshModuleSiem::element_property(const char*
   }
   if (c == nullptr) {
     error->all(FLERR, (std::string("fix wear/siem: cannot add element property '") + name +
-                       "' to mesh " + fix_mesh->id).c_str());
+                       "' to mesh " + fix_mesh->id)
+                          .c_str());
   }
   c->setAll(0.0);
   return c;
@@ -101,24 +107,42 @@ void MeshModuleSiem::pre_force(int) {
 bool MeshModuleSiem::contact_begins(int ip) {
   if (contact_state_ == nullptr) return false;
   // Steps are stored as doubles: exact for any step count below 2^53.
-  double& last_touch = contact_state_->vector_atom[ip];
+  double& last_touch = contact_state_->array_atom[ip][kStateStep];
   const auto now = static_cast<double>(update->ntimestep);
   const bool begins = last_touch != now && last_touch != now - 1.0;
   last_touch = now;
   return begins;
 }
 
+Vec3 MeshModuleSiem::step_mean_force(int ip, int iTri, const Vec3& f_t, bool begins) {
+  // F(n+1) . v(n+1/2) dt over-counts the tangential spring's work by k_t |dxi|^2/2 per step (a
+  // first-order error: +7 % at 70 steps per contact in the 45-degree test); the mean of the
+  // previous and this step's force makes it the trapezoidal rule. Falls back to this step's
+  // force at the first step of a contact and when the previous record is another triangle's.
+  if (contact_state_ == nullptr) return f_t;
+  double* state = contact_state_->array_atom[ip];
+  const double tri = static_cast<double>(mesh->id(iTri));
+  Vec3 mean = f_t;
+  if (!begins && state[kStateTriangle] == tri) {
+    mean = 0.5 * (f_t + Vec3{state[kStateForce], state[kStateForce + 1], state[kStateForce + 2]});
+  }
+  state[kStateTriangle] = tri;
+  state[kStateForce] = f_t[0];
+  state[kStateForce + 1] = f_t[1];
+  state[kStateForce + 2] = f_t[2];
+  return mean;
+}
+
 void MeshModuleSiem::add_particle_contribution(int ip, double* frc, double* delta, int iTri,
                                                double* v_wall) {
-  if (!in_step_) return;                  // setup force pass
-  if (!wall_->computeflag()) return;      // compute wall/gran/local re-evaluation, frc == 0
+  if (!in_step_) return;             // setup force pass
+  if (!wall_->computeflag()) return; // compute wall/gran/local re-evaluation, frc == 0
   if (!(atom->mask[ip] & settings_.groupbit)) return;
 
   // Impact bookkeeping runs also before the window opens, so that a contact already under way
   // at `start` is not counted as a new impact.
   const bool begins = contact_begins(ip);
-  if (!accumulating_) return;
-  if (begins) (*impacts_step_)(iTri) += 1.0;
+  if (accumulating_ && begins) (*impacts_step_)(iTri) += 1.0;
 
   const Vec3 lever = to_vec(delta);
   const double lever_len = physics::norm(lever);
@@ -128,8 +152,9 @@ void MeshModuleSiem::add_particle_contribution(int ip, double* frc, double* delt
   const Vec3 v_rel = to_vec(atom->v[ip]) - to_vec(v_wall);
   const Vec3 omega = atom->omega != nullptr ? to_vec(atom->omega[ip]) : Vec3{0.0, 0.0, 0.0};
   const Vec3 v_contact = v_rel + physics::cross(omega, lever);
-  const Vec3 f_t = tangential_part(to_vec(frc), n);
+  const Vec3 f_t = step_mean_force(ip, iTri, tangential_part(to_vec(frc), n), begins);
   const Vec3 v_t = tangential_part(v_contact, n);
+  if (!accumulating_) return;
 
   (*energy_step_)(iTri) += physics::siem_energy_increment(f_t, v_t, v_rel, update->dt);
 }
@@ -170,13 +195,15 @@ void MeshModuleSiem::update_derived(double now) {
 
 double MeshModuleSiem::local_energy() const {
   double sum = 0.0;
-  for (int i = 0; i < mesh->sizeLocal(); ++i) sum += (*energy_)(i);
+  for (int i = 0; i < mesh->sizeLocal(); ++i)
+    sum += (*energy_)(i);
   return sum;
 }
 
 double MeshModuleSiem::local_impacts() const {
   double sum = 0.0;
-  for (int i = 0; i < mesh->sizeLocal(); ++i) sum += (*impacts_)(i);
+  for (int i = 0; i < mesh->sizeLocal(); ++i)
+    sum += (*impacts_)(i);
   return sum;
 }
 
@@ -193,7 +220,8 @@ void MeshModuleSiem::set_totals(const std::vector<SiemTriangleTotals>& rows) {
   // Every local copy (owned or ghost image) of a triangle gets its totals.
   std::unordered_map<int, std::vector<int>> copies;
   const int n_local = mesh->sizeLocal() + mesh->sizeGhost();
-  for (int i = 0; i < n_local; ++i) copies[mesh->id(i)].push_back(i);
+  for (int i = 0; i < n_local; ++i)
+    copies[mesh->id(i)].push_back(i);
   for (const SiemTriangleTotals& row : rows) {
     const auto it = copies.find(row.id);
     if (it == copies.end()) continue;
@@ -204,4 +232,4 @@ void MeshModuleSiem::set_totals(const std::vector<SiemTriangleTotals>& rows) {
   }
 }
 
-}  // namespace erodem::plugins
+} // namespace erodem::plugins

@@ -21,23 +21,23 @@
 #include <vector>
 
 #include "mesh_module.h"
+#include "physics/vec3.h"
 
 namespace LAMMPS_NS {
 class FixMeshSurface;
 class FixWallGran;
 class FixPropertyAtom;
-template <typename T>
-class ScalarContainer;
-}  // namespace LAMMPS_NS
+template <typename T> class ScalarContainer;
+} // namespace LAMMPS_NS
 
 namespace erodem::plugins {
 
 struct SiemSettings {
-  double flow_pressure = 0.0;  // p [Pa]
-  double k = 4.0;              // eq. 27 factor [-]
-  double start_time = 0.0;     // accumulation begins at this simulated time [s]
-  double wall_density = 0.0;   // rho_wall [kg/m3]; <= 0: not given, no mass-loss rate
-  int groupbit = 0;            // particles counted
+  double flow_pressure = 0.0; // p [Pa]
+  double k = 4.0;             // eq. 27 factor [-]
+  double start_time = 0.0;    // accumulation begins at this simulated time [s]
+  double wall_density = 0.0;  // rho_wall [kg/m3]; <= 0: not given, no mass-loss rate
+  int groupbit = 0;           // particles counted
 };
 
 // One row of a triangle's accumulated state, for restart and output (global triangle id).
@@ -45,18 +45,23 @@ struct SiemTriangleTotals {
   int id;
   double energy;
   double impacts;
-  int local = -1;  // index in this rank's mesh (owned_totals only)
+  int local = -1; // index in this rank's mesh (owned_totals only)
 };
 
 class MeshModuleSiem : public LAMMPS_NS::MeshModule {
- public:
+public:
   static constexpr const char* kModuleName = "siem";
 
   MeshModuleSiem(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::FixMeshSurface* fix_mesh,
                  LAMMPS_NS::FixWallGran* wall, const SiemSettings& settings);
 
-  // Per-atom record (scalar fix property/atom) of the last step each particle touched this mesh:
-  // an impact is a contact that begins, i.e. no touch in the previous step.
+  // Per-atom record (fix property/atom, vector of kStateSize) of each particle's last contact
+  // with this mesh: the step (an impact is a contact that begins, i.e. no touch in the previous
+  // step), the global triangle id and the tangential force on the particle then.
+  static constexpr int kStateStep = 0;
+  static constexpr int kStateTriangle = 1;
+  static constexpr int kStateForce = 2; // 3 components
+  static constexpr int kStateSize = 5;
   void set_contact_state(LAMMPS_NS::FixPropertyAtom* state);
 
   void pre_force(int vflag) override;
@@ -81,11 +86,14 @@ class MeshModuleSiem : public LAMMPS_NS::MeshModule {
   const SiemSettings& settings() const { return settings_; }
   LAMMPS_NS::FixMeshSurface* fix_mesh_surface() const { return fix_mesh; }
 
- private:
+private:
   LAMMPS_NS::ScalarContainer<double>* element_property(const char* name, const char* comm);
   double current_time() const;
   // Records that particle ip touches the mesh in this step; true if it did not in the previous.
   bool contact_begins(int ip);
+  // Mean of this and the previous step's tangential force of the contact (trapezoidal rule for
+  // eq. 28), recording this step's.
+  physics::Vec3 step_mean_force(int ip, int iTri, const physics::Vec3& f_t, bool begins);
 
   LAMMPS_NS::FixWallGran* wall_;
   SiemSettings settings_;
@@ -94,7 +102,7 @@ class MeshModuleSiem : public LAMMPS_NS::MeshModule {
   // true between this step's pre_force and final_integrate: contacts seen outside (the force
   // pass of a run's setup) are not counted, they repeat the previous step's.
   bool in_step_ = false;
-  bool accumulating_ = false;  // this step lies in the window (t > start)
+  bool accumulating_ = false; // this step lies in the window (t > start)
 
   LAMMPS_NS::ScalarContainer<double>* energy_;
   LAMMPS_NS::ScalarContainer<double>* energy_step_;
@@ -105,4 +113,4 @@ class MeshModuleSiem : public LAMMPS_NS::MeshModule {
   LAMMPS_NS::ScalarContainer<double>* mass_rate_ = nullptr;
 };
 
-}  // namespace erodem::plugins
+} // namespace erodem::plugins

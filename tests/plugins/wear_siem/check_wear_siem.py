@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Checks of `fix wear/siem` (liggghts_plugins/fix_wear_siem.*, docs/fix_wear_siem.md), run by ctest.
+"""Checks of `fix wear/siem` (liggghts_plugins/fix_wear_siem.*, docs/fix_wear_siem.md), by ctest.
 
 Every case runs erodem on spheres of 2 mm (2500 kg/m3) hitting the flat 8-triangle strip strip.stl
 (z = 0, normal +z) with `fix wall/gran model hooke/stiffness tangential history`, no gas, and
@@ -10,7 +10,7 @@ spring-dashpot + Coulomb law integrated on its own at a 10x finer step), analyti
 
   oblique    E_shear of one oblique impact (sticking and gross-sliding cases) vs the reference, 1 %;
              W = E_shear/(k p) in the CSV and thermo; impacts = 1; unchanged when compute
-             wall/gran/local re-evaluates the contacts.
+             wall/gran/local re-evaluates the contacts; within 2 % at a 20x coarser step.
   normal     head-on impact: E_shear < 1e-12 J; rebound ratio = analytic e(gamma_n) within 1 %.
   conditions eq. 28's conditions: rolling without slip gives E_shear ~ 0 while sliding under
              gravity gives the analytic Coulomb work; a spinning sphere hitting head-on slips, but
@@ -106,7 +106,7 @@ def write_data(path, spheres):
             f.write("%d %s\n" % (i, " ".join("%.17g" % c for c in s[3:9])))
 
 
-def setup_lines(procs=1, gravity=0.0, mu=MU):
+def setup_lines(procs=1, gravity=0.0, mu=MU, dt=DT):
     """Everything up to (not including) the wear fix, for a new run from data.lmp."""
     return f"""atom_style granular
 atom_modify map array
@@ -118,10 +118,10 @@ processors {procs} 1 1
 read_data data.lmp
 neighbor 0.0005 bin
 neigh_modify delay 0
-""" + contact_lines(gravity, mu)
+""" + contact_lines(gravity, mu, dt)
 
 
-def contact_lines(gravity=0.0, mu=MU):
+def contact_lines(gravity=0.0, mu=MU, dt=DT):
     return f"""fix m1 all property/global kn peratomtypepair 1 {KN!r}
 fix m2 all property/global kt peratomtypepair 1 {KT!r}
 fix m3 all property/global gamman peratomtypepair 1 {GAMMA_N!r}
@@ -129,7 +129,7 @@ fix m4 all property/global gammat peratomtypepair 1 0.0
 fix m5 all property/global coefficientFriction peratomtypepair 1 {mu!r}
 pair_style gran model hooke/stiffness tangential history
 pair_coeff * *
-timestep {DT!r}
+timestep {dt!r}
 fix wall all mesh/surface file {MESH} type 1
 fix wg all wall/gran model hooke/stiffness tangential history mesh n_meshes 1 meshes wall
 fix grav all gravity {gravity!r} vector 0 0 -1
@@ -198,12 +198,13 @@ def read_csv(path):
     return meta, header, rows
 
 
-def run_case(args, spheres, steps, every=None, procs=1, gravity=0.0, mu=MU, thermo=100, extra=""):
+def run_case(args, spheres, steps, every=None, procs=1, gravity=0.0, mu=MU, thermo=100, extra="",
+             dt=DT):
     """Runs a fresh case; returns (workdir, final CSV (meta, header, rows), thermo rows)."""
     every = every or steps
     workdir = new_workdir("wear_siem_")
     write_data(os.path.join(workdir, "data.lmp"), spheres)
-    script = (setup_lines(procs, gravity, mu) + WEAR_FIX.format(every=every) + extra
+    script = (setup_lines(procs, gravity, mu, dt) + WEAR_FIX.format(every=every) + extra
               + TAIL.format(thermo=thermo, steps=steps))
     run_erodem(args, workdir, script, procs)
     return workdir, read_csv(os.path.join(workdir, "wear_%d.csv" % steps)), thermo_rows(workdir)
@@ -260,7 +261,14 @@ def check_oblique(args):
                  "dump dl all local 50 contacts_*.txt c_cwl[1] c_cwl[2] c_cwl[3] c_cwl[4]\n")
         _, (_, _, rows_cwl), _ = run_case(args, [sphere_at(0, vx, vz)], steps, extra=local)
         check(rows_cwl[0]["E_shear_J"] == e_fix and rows_cwl[0]["impacts"] == 1,
-              f"{label}: same E_shear and impacts with compute wall/gran/local dumped every 50 steps")
+              f"{label}: same E_shear and impacts with compute wall/gran/local every 50 steps")
+        # A production-like step (70 per contact): the per-step force is the mean of two steps'
+        # (trapezoidal rule), so E_shear stays close (F(n+1) alone gave +7 % at 45 degrees).
+        coarse = 20.0 * DT
+        _, (_, _, rows_c), _ = run_case(args, [sphere_at(0, vx, vz)], steps // 20, dt=coarse)
+        err = rel(rows_c[0]["E_shear_J"], r_fine["E_shear"])
+        check(err < 0.02, f"{label}: dt = {coarse:.0e} s (~70 steps per contact): E_shear "
+              f"{rows_c[0]['E_shear_J']:.6e} J vs reference ({err:.2%}, 2 % allowed)")
 
 
 def check_normal(args):
@@ -368,8 +376,8 @@ def check_touched(args):
     for tri, (vx, vz) in hit.items():
         r_ref = reference((vx, 0.0, vz))
         row = next(r for r in rows if int(r["tri"]) == tri)
-        check(rel(row["E_shear_J"], r_ref["E_shear"]) < 0.01,
-              f"triangle {tri}: E_shear vs reference ({rel(row['E_shear_J'], r_ref['E_shear']):.3%})")
+        err = rel(row["E_shear_J"], r_ref["E_shear"])
+        check(err < 0.01, f"triangle {tri}: E_shear vs reference ({err:.3%})")
 
 
 def check_window(args):
@@ -385,8 +393,8 @@ def check_window(args):
     script = setup_lines().replace(
         "mesh n_meshes 1 meshes wall",
         f"mesh n_meshes 2 meshes wall roof") .replace(
-        f"fix wg all wall/gran", f"fix roof all mesh/surface file {MESH} type 1 move 0 0 {roof_z!r}\n"
-        "fix wg all wall/gran")
+        "fix wg all wall/gran",
+        f"fix roof all mesh/surface file {MESH} type 1 move 0 0 {roof_z!r}\nfix wg all wall/gran")
     script += (f"fix wear all wear/siem mesh wall roof flow_pressure {FLOW_PRESSURE!r} start "
                f"{start!r} file wear_*.csv every {steps}\n" + TAIL.format(thermo=1000, steps=steps))
     run_erodem(args, workdir, script)
@@ -418,7 +426,7 @@ def check_window(args):
     row = floor[6]
     check(rel(row["rate_m_s"], row["W_m3"] / (row["area_m2"] * window)) < 1e-8,
           "rate_m_s = W/(area (t - start))")
-    check(meta_f["wall_density_kg_m3"] == "nan" and row["mass_rate_kg_m2_s"] != row["mass_rate_kg_m2_s"],
+    check(meta_f["wall_density_kg_m3"] == "nan" and math.isnan(row["mass_rate_kg_m2_s"]),
           "no wall_density: mass rate nan")
     total = sum(r["E_shear_J"] for r in floor.values()) + sum(r["E_shear_J"] for r in roof.values())
     last = thermo_rows(workdir)[-1]
@@ -443,9 +451,8 @@ def check_mpi(args):
     _, (_, _, one), t1 = run_case(args, spheres, 2000)
     workdir, (_, _, two), t2 = run_case(args, spheres, 2000, procs=2, extra=dump)
     n_cells, cells = vtk_cell_fields(os.path.join(workdir, "mesh_2000.vtk"))
-    check(n_cells == 8 and all(abs(a - b) <= 1e-8 * b for a, b in
-                               zip(sorted(cells["siem_energy"]), sorted(r["E_shear_J"] for r in two)))
-          and
+    pairs = zip(sorted(cells["siem_energy"]), sorted(r["E_shear_J"] for r in two))
+    check(n_cells == 8 and all(abs(a - b) <= 1e-8 * b for a, b in pairs) and
           sorted(cells["siem_impacts"]) == sorted(r["impacts"] for r in two),
           "2 ranks: mesh dump holds each triangle once (owned copies) with the CSV values")
     with open(os.path.join(workdir, "log.case")) as f:
@@ -556,7 +563,8 @@ def check_errors(args):
          "k must be > 0, got '0'"),
         ("no mesh", "fix wear all wear/siem flow_pressure 1e9\n", "expected 'mesh MESHID"),
         ("two fixes on one mesh", "fix wear all wear/siem mesh wall flow_pressure 1e9\n"
-         "fix wear2 all wear/siem mesh wall flow_pressure 1e9\n", "mesh 'wall' already has a fix wear/siem"),
+         "fix wear2 all wear/siem mesh wall flow_pressure 1e9\n",
+         "mesh 'wall' already has a fix wear/siem"),
     ]
     for label, line, expected in cases:
         workdir = new_workdir("wear_siem_err_")
@@ -564,7 +572,8 @@ def check_errors(args):
         proc = run_erodem(args, workdir, base + line + "run 0\n", expect_fail=True)
         out = proc.stdout + proc.stderr
         errors = [l for l in out.splitlines() if l.startswith("ERROR")]
-        check(proc.returncode != 0 and len(errors) == 1 and "fix wear/siem: " + expected in errors[0]
+        check(proc.returncode != 0 and len(errors) == 1
+              and "fix wear/siem: " + expected in errors[0]
               and "Segmentation" not in out and "signal" not in out.lower(),
               f"{label}: {errors[0] if errors else 'no ERROR line'}")
 
@@ -583,7 +592,8 @@ def main():
     args = parser.parse_args()
     CHECKS[args.check](args)
     if failures:
-        sys.exit("%d check(s) failed; run directories kept: %s" % (len(failures), " ".join(workdirs)))
+        sys.exit("%d check(s) failed; run directories kept: %s"
+                 % (len(failures), " ".join(workdirs)))
     for path in workdirs:
         shutil.rmtree(path, ignore_errors=True)
 

@@ -106,5 +106,6 @@ def simulate(x0, v0, w0, radius, density, kn, kt, gamma_n, mu, t_end, h, gamma_t
         v = _add(v, _mul(h / mass, force))
         w = _add(w, _mul(h / inertia, torque))
         x = _add(x, _mul(h, v))
-    return {"E_shear": e_shear, "E_slip_only": e_slip_only, "friction_work": friction_work, "impacts": impacts, "v": v,
+    return {"E_shear": e_shear, "E_slip_only": e_slip_only, "friction_work": friction_work,
+            "impacts": impacts, "v": v,
             "w": w, "z": x[2], "max_overlap": max_overlap, "mass": mass}
