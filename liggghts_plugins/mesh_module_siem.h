@@ -5,7 +5,9 @@
 // Per contact step (MODEL.md eq. 28, physics/siem.h for the sign convention):
 //   n = delta/|delta| (delta: particle centre -> contact point), F_ct = F - (F.n) n with F the
 //   contact force on the particle, v_c = v + omega x delta - v_wall, v_t = v_c - (v_c.n) n,
-//   dE = -F_ct.v_t dt while F_ct.v_t < 0 and F_ct.(v - v_wall) < 0.
+//   dE = -F_ct.v_t dt while F_ct.v_t < 0 and F_ct.(v - v_wall) < 0,
+// with F_ct the mean of this and the previous step's tangential force of the contact (trapezoidal
+// rule: v is the half-step velocity of velocity Verlet; docs/fix_wear_siem.md).
 // Per triangle, as mesh element properties (so `dump mesh/gran/VTK ... siem_energy ...` writes
 // them): siem_energy E_shear [J], siem_impacts (contacts that began there), siem_volume
 // W = E_shear/(k p) [m3] (eq. 27), siem_rate W/(A (t - start)) [m/s] and, with a wall density,
