@@ -69,14 +69,20 @@ Options parse(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--particles") o.particles = std::stoi(next());
-    else if (a == "--steps") o.steps = std::stoi(next());
-    else if (a == "--fraction") o.fraction = std::stod(next());
-    else if (a == "--seed") o.seed = static_cast<unsigned>(std::stoul(next()));
+    if (a == "--particles")
+      o.particles = std::stoi(next());
+    else if (a == "--steps")
+      o.steps = std::stoi(next());
+    else if (a == "--fraction")
+      o.fraction = std::stod(next());
+    else if (a == "--seed")
+      o.seed = static_cast<unsigned>(std::stoul(next()));
     else if (a == "--help") {
-      std::cout << "usage: field_bench FIELD.h5 [--particles N] [--steps S] [--fraction F] [--seed K]\n";
+      std::cout
+          << "usage: field_bench FIELD.h5 [--particles N] [--steps S] [--fraction F] [--seed K]\n";
       std::exit(0);
-    } else if (o.path.empty()) o.path = a;
+    } else if (o.path.empty())
+      o.path = a;
     else {
       std::cerr << "field_bench: unexpected argument '" << a << "'\n";
       std::exit(2);
@@ -89,7 +95,7 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
@@ -102,7 +108,8 @@ int main(int argc, char** argv) {
     const double rss1 = proc_status_mib("VmRSS"), hwm1 = proc_status_mib("VmHWM");
     const auto& tf = dynamic_cast<const TetField&>(*field);
     std::printf("field        %s\n", field->source().c_str());
-    std::printf("load         %.3f s wall, %.3f s CPU (read + validate + tet decomposition)\n", t_load, cpu_load);
+    std::printf("load         %.3f s wall, %.3f s CPU (read + validate + tet decomposition)\n",
+                t_load, cpu_load);
     std::printf("memory       RSS +%.1f MiB after load (peak during load %.1f MiB total); "
                 "decomposition %.1f MiB = %.0f B/cell\n",
                 rss1 - rss0, hwm1, tf.memory_bytes() / 1048576.0,
@@ -114,9 +121,11 @@ int main(int argc, char** argv) {
     std::mt19937_64 rng(o.seed);
     std::uniform_int_distribution<std::int64_t> pick(0, m.n_cells() - 1);
     std::normal_distribution<double> gauss(0.0, 1.0);
-    auto centre = [&](std::int64_t c) { return Vec3{m.cell_centres[3 * c], m.cell_centres[3 * c + 1], m.cell_centres[3 * c + 2]}; };
+    auto centre = [&](std::int64_t c) {
+      return Vec3{m.cell_centres[3 * c], m.cell_centres[3 * c + 1], m.cell_centres[3 * c + 2]};
+    };
     const std::size_t np = o.particles, ns = o.steps;
-    std::vector<Vec3> pos(np * ns);  // pos[s * np + p]
+    std::vector<Vec3> pos(np * ns); // pos[s * np + p]
     std::size_t restarts = 0;
     for (std::size_t p = 0; p < np; ++p) {
       Vec3 x = centre(pick(rng));
@@ -151,14 +160,16 @@ int main(int argc, char** argv) {
       }
     }
     std::printf("paths        %zu particles x %zu steps, step = %.2f x local cell size along U "
-                "(%zu restarts)\n", np, ns, o.fraction, restarts);
+                "(%zu restarts)\n",
+                np, ns, o.fraction, restarts);
 
     // Hinted. Three orders of the same samples: particle after particle (each particle's path in
     // one go: the cache-friendliest), step after step with the particles sorted by their start
     // cell (what LIGGGHTS does with its periodic spatial atom sort), and step after step in random
     // particle order (cache-hostile worst case).
     std::vector<std::size_t> sorted(np), shuffled(np);
-    for (std::size_t p = 0; p < np; ++p) sorted[p] = shuffled[p] = p;
+    for (std::size_t p = 0; p < np; ++p)
+      sorted[p] = shuffled[p] = p;
     {
       std::vector<std::int64_t> cell0(np);
       for (std::size_t p = 0; p < np; ++p) {
@@ -167,7 +178,8 @@ int main(int argc, char** argv) {
         field->sample(pos[p], h, g);
         cell0[p] = tf.cell_of(h);
       }
-      std::sort(sorted.begin(), sorted.end(), [&](std::size_t a, std::size_t b) { return cell0[a] < cell0[b]; });
+      std::sort(sorted.begin(), sorted.end(),
+                [&](std::size_t a, std::size_t b) { return cell0[a] < cell0[b]; });
       std::shuffle(shuffled.begin(), shuffled.end(), rng);
     }
     auto step_major = [&](const std::vector<std::size_t>& order, std::size_t i0, std::size_t i1) {
@@ -184,7 +196,8 @@ int main(int argc, char** argv) {
     };
     // Same, with FrozenField::prefetch() a few particles ahead (what a caller can do cheaply).
     constexpr std::size_t kAhead = 8;
-    auto step_major_prefetch = [&](const std::vector<std::size_t>& order, std::size_t i0, std::size_t i1) {
+    auto step_major_prefetch = [&](const std::vector<std::size_t>& order, std::size_t i0,
+                                   std::size_t i1) {
       std::vector<Hint> hints(np, kNoHint);
       GasSample g;
       double sum = 0;
@@ -197,7 +210,8 @@ int main(int argc, char** argv) {
         }
       return sum;
     };
-    auto particle_major = [&](const std::vector<std::size_t>& order, std::size_t i0, std::size_t i1) {
+    auto particle_major = [&](const std::vector<std::size_t>& order, std::size_t i0,
+                              std::size_t i1) {
       GasSample g;
       double sum = 0;
       for (std::size_t i = i0; i < i1; ++i) {
@@ -224,8 +238,16 @@ int main(int argc, char** argv) {
       // Two threads (the machine's two cores), each half of the particles.
       double s0 = 0, s1 = 0, ca = 0, cb = 0;
       auto w2 = Clock::now();
-      std::thread a([&] { ca = thread_cpu_seconds(); s0 = kernel(order, 0, np / 2); ca = thread_cpu_seconds() - ca; });
-      std::thread b([&] { cb = thread_cpu_seconds(); s1 = kernel(order, np / 2, np); cb = thread_cpu_seconds() - cb; });
+      std::thread a([&] {
+        ca = thread_cpu_seconds();
+        s0 = kernel(order, 0, np / 2);
+        ca = thread_cpu_seconds() - ca;
+      });
+      std::thread b([&] {
+        cb = thread_cpu_seconds();
+        s1 = kernel(order, np / 2, np);
+        cb = thread_cpu_seconds() - cb;
+      });
       a.join();
       b.join();
       const double w2s = seconds_since(w2);
@@ -255,8 +277,10 @@ int main(int argc, char** argv) {
     }
     cpu = thread_cpu_seconds() - cpu;
     const double t_cold = seconds_since(t1);
-    std::printf("cold         %zu shuffled path points, no hint: %5.2f M/CPU-s (%4.0f ns), %5.2f M/s wall\n",
-                cold.size(), cold.size() / cpu / 1e6, cpu / cold.size() * 1e9, cold.size() / t_cold / 1e6);
+    std::printf("cold         %zu shuffled path points, no hint: %5.2f M/CPU-s (%4.0f ns), %5.2f "
+                "M/s wall\n",
+                cold.size(), cold.size() / cpu / 1e6, cpu / cold.size() * 1e9,
+                cold.size() / t_cold / 1e6);
     std::printf("checksums    %.6g %.6g\n", sum1, sum2);
   } catch (const std::exception& e) {
     std::cerr << "field_bench: " << e.what() << "\n";

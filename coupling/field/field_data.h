@@ -18,27 +18,27 @@ inline constexpr int kSchemaVersion = 1;
 // Uniform grid of bins over the mesh bounding box; bin b lists the cells whose bounding box
 // overlaps it (CSR: cells[offsets[b] .. offsets[b+1])). Bin (i,j,k) is b = i + nx*(j + ny*k).
 struct CellBins {
-  Vec3 origin{0, 0, 0};                  // [m]
-  Vec3 size{0, 0, 0};                    // edge lengths of one bin [m]
+  Vec3 origin{0, 0, 0}; // [m]
+  Vec3 size{0, 0, 0};   // edge lengths of one bin [m]
   std::array<std::int64_t, 3> dims{0, 0, 0};
-  std::vector<std::int64_t> offsets;     // n_bins + 1
+  std::vector<std::int64_t> offsets; // n_bins + 1
   std::vector<std::int64_t> cells;
 };
 
 // OpenFOAM-style polyhedral mesh: faces as point lists, each face owned by one cell (its normal
 // points out of the owner) and shared with a neighbour cell, or on a boundary patch.
 struct FieldMesh {
-  std::vector<double> points;               // 3 * n_points [m]
-  std::vector<std::int64_t> face_offsets;   // n_faces + 1
-  std::vector<std::int64_t> face_points;    // point indices of face f: [face_offsets[f], [f+1])
-  std::vector<std::int64_t> owner;          // n_faces
-  std::vector<std::int64_t> neighbour;      // n_faces, -1 on the boundary
-  std::vector<std::int32_t> face_patch;     // n_faces, patch index or -1 for internal faces
+  std::vector<double> points;             // 3 * n_points [m]
+  std::vector<std::int64_t> face_offsets; // n_faces + 1
+  std::vector<std::int64_t> face_points;  // point indices of face f: [face_offsets[f], [f+1])
+  std::vector<std::int64_t> owner;        // n_faces
+  std::vector<std::int64_t> neighbour;    // n_faces, -1 on the boundary
+  std::vector<std::int32_t> face_patch;   // n_faces, patch index or -1 for internal faces
   std::vector<std::string> patch_names;
   // Derived by compute_mesh_geometry():
-  std::vector<double> cell_centres;         // 3 * n_cells [m]
-  std::vector<double> cell_volumes;         // n_cells [m3]
-  Vec3 bounds_min{0, 0, 0}, bounds_max{0, 0, 0};  // [m]
+  std::vector<double> cell_centres;              // 3 * n_cells [m]
+  std::vector<double> cell_volumes;              // n_cells [m3]
+  Vec3 bounds_min{0, 0, 0}, bounds_max{0, 0, 0}; // [m]
   CellBins bins;
 
   std::int64_t n_points() const { return static_cast<std::int64_t>(points.size() / 3); }
@@ -57,14 +57,14 @@ struct FieldArray {
 };
 
 struct FieldData {
-  std::string source_case;        // path of the OpenFOAM case
-  double time = 0;                // OpenFOAM time exported [s] (iteration count for simpleFoam)
+  std::string source_case; // path of the OpenFOAM case
+  double time = 0;         // OpenFOAM time exported [s] (iteration count for simpleFoam)
   std::string openfoam_version = "unknown";
-  std::string created_by;         // program and version
-  std::string created_at;         // ISO 8601 UTC
-  double rho = 0;                 // gas density [kg/m3]
-  double nu = 0;                  // kinematic viscosity [m2/s]; mu = rho * nu [Pa s]
-  std::string bend_json;          // verbatim constant/erodem_bend.json, or empty
+  std::string created_by; // program and version
+  std::string created_at; // ISO 8601 UTC
+  double rho = 0;         // gas density [kg/m3]
+  double nu = 0;          // kinematic viscosity [m2/s]; mu = rho * nu [Pa s]
+  std::string bend_json;  // verbatim constant/erodem_bend.json, or empty
   FieldMesh mesh;
   std::vector<FieldArray> fields;
 
@@ -92,4 +92,4 @@ FieldData read_field_h5(const std::string& path);
 // ISO 8601 UTC time stamp of now (for created_at).
 std::string utc_now_iso8601();
 
-}  // namespace erodem::field
+} // namespace erodem::field

@@ -16,14 +16,14 @@ namespace {
 
 // Units of the root attributes (attributes cannot carry attributes of their own).
 constexpr const char* kAttributeUnits = "time: s; rho: kg/m3; mu: Pa s; nu: m2/s";
-constexpr const char* kIndexUnits = "1";  // indices, counts: dimensionless
+constexpr const char* kIndexUnits = "1"; // indices, counts: dimensionless
 
 struct UnitRow {
   const char* name;
   const char* units;
 };
 constexpr UnitRow kFieldUnits[] = {
-    {"U", "m/s"},     {"p", "m2/s2"},      {"k", "m2/s2"},
+    {"U", "m/s"},         {"p", "m2/s2"},  {"k", "m2/s2"},
     {"epsilon", "m2/s3"}, {"nut", "m2/s"}, {"vorticity", "1/s"},
 };
 
@@ -41,14 +41,16 @@ void write_int_attr(H5::H5Object& obj, const char* name, int value) {
       .write(H5::PredType::NATIVE_INT, &value);
 }
 
-template <class T>
-const H5::PredType& native_type();
-template <>
-const H5::PredType& native_type<double>() { return H5::PredType::NATIVE_DOUBLE; }
-template <>
-const H5::PredType& native_type<std::int64_t>() { return H5::PredType::NATIVE_INT64; }
-template <>
-const H5::PredType& native_type<std::int32_t>() { return H5::PredType::NATIVE_INT32; }
+template <class T> const H5::PredType& native_type();
+template <> const H5::PredType& native_type<double>() {
+  return H5::PredType::NATIVE_DOUBLE;
+}
+template <> const H5::PredType& native_type<std::int64_t>() {
+  return H5::PredType::NATIVE_INT64;
+}
+template <> const H5::PredType& native_type<std::int32_t>() {
+  return H5::PredType::NATIVE_INT32;
+}
 
 template <class T>
 H5::DataSet write_array(H5::Group& g, const char* name, const std::vector<T>& v, hsize_t cols,
@@ -63,7 +65,7 @@ H5::DataSet write_array(H5::Group& g, const char* name, const std::vector<T>& v,
 
 // ---- reading ---------------------------------------------------------------------------------
 class Reader {
- public:
+public:
   explicit Reader(std::string path) : path_(std::move(path)) {}
   [[noreturn]] void fail(const std::string& what) const { throw FieldError(path_ + ": " + what); }
   const std::string& path() const { return path_; }
@@ -103,12 +105,12 @@ class Reader {
   }
 
   std::string str_attr(const H5::H5Object& obj, const std::string& where, const char* name) const {
-    if (H5Aexists(obj.getId(), name) <= 0) fail("missing attribute '" + std::string(name) +
-                                                "' on " + where);
+    if (H5Aexists(obj.getId(), name) <= 0)
+      fail("missing attribute '" + std::string(name) + "' on " + where);
     try {
       H5::Attribute a = obj.openAttribute(name);
-      if (a.getTypeClass() != H5T_STRING) fail("attribute '" + std::string(name) + "' on " +
-                                               where + " is not a string");
+      if (a.getTypeClass() != H5T_STRING)
+        fail("attribute '" + std::string(name) + "' on " + where + " is not a string");
       std::string value;
       a.read(a.getStrType(), value);
       return value;
@@ -119,8 +121,8 @@ class Reader {
   }
 
   double num_attr(const H5::H5Object& obj, const std::string& where, const char* name) const {
-    if (H5Aexists(obj.getId(), name) <= 0) fail("missing attribute '" + std::string(name) +
-                                                "' on " + where);
+    if (H5Aexists(obj.getId(), name) <= 0)
+      fail("missing attribute '" + std::string(name) + "' on " + where);
     try {
       H5::Attribute a = obj.openAttribute(name);
       if (a.getTypeClass() != H5T_FLOAT && a.getTypeClass() != H5T_INTEGER)
@@ -183,7 +185,8 @@ class Reader {
     if (!exists(group)) fail("missing group " + group);
     H5::Group g = file_.openGroup(group);
     std::vector<std::string> names;
-    for (hsize_t i = 0; i < g.getNumObjs(); ++i) names.push_back(g.getObjnameByIdx(i));
+    for (hsize_t i = 0; i < g.getNumObjs(); ++i)
+      names.push_back(g.getObjnameByIdx(i));
     std::sort(names.begin(), names.end());
     return names;
   }
@@ -197,7 +200,8 @@ class Reader {
       H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
       if (n > 0) ds.read(raw.data(), type);
       std::vector<std::string> out;
-      for (char* s : raw) out.emplace_back(s ? s : "");
+      for (char* s : raw)
+        out.emplace_back(s ? s : "");
       if (n > 0) H5::DataSet::vlenReclaim(raw.data(), type, ds.getSpace());
       return out;
     } catch (const H5::Exception& e) {
@@ -207,12 +211,12 @@ class Reader {
 
   const H5::H5File& file() const { return file_; }
 
- private:
+private:
   std::string path_;
   H5::H5File file_;
 };
 
-}  // namespace
+} // namespace
 
 const char* expected_units(const std::string& name) {
   for (const UnitRow& r : kFieldUnits)
@@ -268,8 +272,8 @@ void validate(const FieldData& d, const std::string& what) {
   for (std::int64_t i = 0; i < nbins; ++i)
     if (b.offsets[i + 1] < b.offsets[i]) fail("mesh locator bin offsets decrease");
   for (std::int64_t c : b.cells)
-    if (c < 0 || c >= nc) fail("mesh locator bin lists cell " + std::to_string(c) +
-                               " out of range");
+    if (c < 0 || c >= nc)
+      fail("mesh locator bin lists cell " + std::to_string(c) + " out of range");
   if (!(d.rho > 0) || !std::isfinite(d.rho)) fail("rho must be > 0 kg/m3");
   if (!(d.nu > 0) || !std::isfinite(d.nu)) fail("nu must be > 0 m2/s");
   if (!d.find("U")) fail("missing field U");
@@ -319,7 +323,8 @@ void write_field_h5(const std::string& path, const FieldData& d) {
     write_array(mesh, "face_patch", m.face_patch, 1, kIndexUnits);
     {
       std::vector<const char*> names;
-      for (const std::string& s : m.patch_names) names.push_back(s.c_str());
+      for (const std::string& s : m.patch_names)
+        names.push_back(s.c_str());
       hsize_t n = names.size();
       H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
       H5::DataSet ds = mesh.createDataSet("patch_names", type, H5::DataSpace(1, &n));
@@ -336,8 +341,8 @@ void write_field_h5(const std::string& path, const FieldData& d) {
                 1, "m");
     write_array(loc, "bin_size", std::vector<double>(m.bins.size.begin(), m.bins.size.end()), 1,
                 "m");
-    write_array(loc, "bin_dims",
-                std::vector<std::int64_t>(m.bins.dims.begin(), m.bins.dims.end()), 1, kIndexUnits);
+    write_array(loc, "bin_dims", std::vector<std::int64_t>(m.bins.dims.begin(), m.bins.dims.end()),
+                1, kIndexUnits);
     write_array(loc, "bin_offsets", m.bins.offsets, 1, kIndexUnits);
     write_array(loc, "bin_cells", m.bins.cells, 1, kIndexUnits);
 
@@ -424,13 +429,11 @@ FieldData read_field_h5(const std::string& path) {
     FieldArray f;
     f.name = name;
     const H5::DataSet ds = r.dataset("/fields/cell/" + name);
-    f.components = ds.getSpace().getSimpleExtentNdims() == 1
-                       ? 1
-                       : static_cast<int>([&] {
-                           hsize_t dd[2];
-                           ds.getSpace().getSimpleExtentDims(dd);
-                           return dd[1];
-                         }());
+    f.components = ds.getSpace().getSimpleExtentNdims() == 1 ? 1 : static_cast<int>([&] {
+      hsize_t dd[2];
+      ds.getSpace().getSimpleExtentDims(dd);
+      return dd[1];
+    }());
     const hsize_t cols = f.components == 1 ? 0 : static_cast<hsize_t>(f.components);
     std::string point_units;
     f.cell = r.array<double>("/fields/cell/" + name, nc, cols, &f.units);
@@ -443,4 +446,4 @@ FieldData read_field_h5(const std::string& path) {
   return d;
 }
 
-}  // namespace erodem::field
+} // namespace erodem::field

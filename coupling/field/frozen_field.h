@@ -17,7 +17,7 @@ namespace erodem::field {
 // Any problem with a field file (missing, wrong schema, truncated, missing dataset). what() is one
 // line naming the file and the problem.
 class FieldError : public std::runtime_error {
- public:
+public:
   using std::runtime_error::runtime_error;
 };
 
@@ -39,7 +39,7 @@ using Hint = std::int64_t;
 constexpr Hint kNoHint = -1;
 
 class FrozenField {
- public:
+public:
   // Loads and validates field.h5; throws FieldError.
   static std::unique_ptr<FrozenField> load(const std::string& path);
   virtual ~FrozenField() = default;
@@ -55,13 +55,13 @@ class FrozenField {
   // particles may call it a few particles ahead to hide memory latency; results are unchanged.
   virtual void prefetch(Hint /*hint*/) const {}
 
-  virtual double density() const = 0;    // rho [kg/m3]
-  virtual double viscosity() const = 0;  // dynamic viscosity mu [Pa s]
+  virtual double density() const = 0;   // rho [kg/m3]
+  virtual double viscosity() const = 0; // dynamic viscosity mu [Pa s]
   virtual bool has_vorticity() const = 0;
-  virtual Vec3 bounds_min() const = 0;   // axis-aligned bounding box of the gas mesh [m]
+  virtual Vec3 bounds_min() const = 0; // axis-aligned bounding box of the gas mesh [m]
   virtual Vec3 bounds_max() const = 0;
   virtual std::int64_t n_cells() const = 0;
-  virtual std::string source() const = 0;  // provenance: file path, source case, time
+  virtual std::string source() const = 0; // provenance: file path, source case, time
 };
 
-}  // namespace erodem::field
+} // namespace erodem::field

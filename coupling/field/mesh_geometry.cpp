@@ -26,7 +26,8 @@ void face_centre_and_area(const FieldMesh& m, std::int64_t f, Vec3& centre, Vec3
   const std::int64_t b = m.face_offsets[f], e = m.face_offsets[f + 1];
   const std::int64_t n = e - b;
   Vec3 avg{0, 0, 0};
-  for (std::int64_t i = b; i < e; ++i) avg = add(avg, point_at(m, m.face_points[i]));
+  for (std::int64_t i = b; i < e; ++i)
+    avg = add(avg, point_at(m, m.face_points[i]));
   avg = scale(avg, 1.0 / static_cast<double>(n));
   if (n == 3) {
     centre = avg;
@@ -93,13 +94,15 @@ void build_bins(FieldMesh& m) {
   for (int pass = 0; pass < 2; ++pass) {
     std::vector<std::int64_t> fill;
     if (pass == 1) {
-      for (std::int64_t b = 0; b < nb; ++b) g.offsets[b + 1] += g.offsets[b];
+      for (std::int64_t b = 0; b < nb; ++b)
+        g.offsets[b + 1] += g.offsets[b];
       g.cells.assign(g.offsets[nb], 0);
       fill.assign(g.offsets.begin(), g.offsets.end() - 1);
     }
     for (std::int64_t c = 0; c < nc; ++c) {
       std::int64_t lo[3], hi[3];
-      for (int d = 0; d < 3; ++d) range(c, d, lo[d], hi[d]);
+      for (int d = 0; d < 3; ++d)
+        range(c, d, lo[d], hi[d]);
       for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
         for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
           for (std::int64_t i = lo[0]; i <= hi[0]; ++i) {
@@ -114,7 +117,7 @@ void build_bins(FieldMesh& m) {
   }
 }
 
-}  // namespace
+} // namespace
 
 void compute_mesh_geometry(FieldMesh& m) {
   const std::int64_t nf = m.n_faces();
@@ -131,8 +134,9 @@ void compute_mesh_geometry(FieldMesh& m) {
     if (m.face_offsets[f + 1] < m.face_offsets[f])
       throw FieldError("mesh: face_offsets decrease at face " + std::to_string(f));
   for (std::int64_t p : m.face_points)
-    if (p < 0 || p >= np) throw FieldError("mesh: face point index " + std::to_string(p) +
-                                           " outside [0, " + std::to_string(np) + ")");
+    if (p < 0 || p >= np)
+      throw FieldError("mesh: face point index " + std::to_string(p) + " outside [0, " +
+                       std::to_string(np) + ")");
   std::int64_t nc = 0;
   for (std::int64_t f = 0; f < nf; ++f) {
     if (m.owner[f] < 0 || m.neighbour[f] < -1)
@@ -169,7 +173,7 @@ void compute_mesh_geometry(FieldMesh& m) {
       const std::int64_t c = side == 0 ? m.owner[f] : m.neighbour[f];
       if (c < 0) continue;
       const double sign = side == 0 ? 1.0 : -1.0;
-      const double pyr3 = sign * dot(fa[f], sub(fc[f], est[c]));  // 3 x pyramid volume
+      const double pyr3 = sign * dot(fa[f], sub(fc[f], est[c])); // 3 x pyramid volume
       ctr[c] = add(ctr[c], scale(add(scale(fc[f], 0.75), scale(est[c], 0.25)), pyr3));
       vol[c] += pyr3;
     }
@@ -179,7 +183,8 @@ void compute_mesh_geometry(FieldMesh& m) {
   for (std::int64_t c = 0; c < nc; ++c) {
     if (!(vol[c] > 0))
       throw FieldError("mesh: cell " + std::to_string(c) + " has a non-positive volume");
-    for (int d = 0; d < 3; ++d) m.cell_centres[3 * c + d] = ctr[c][d] / vol[c];
+    for (int d = 0; d < 3; ++d)
+      m.cell_centres[3 * c + d] = ctr[c][d] / vol[c];
     m.cell_volumes[c] = vol[c] / 3.0;
   }
 
@@ -203,4 +208,4 @@ std::string utc_now_iso8601() {
   return buf;
 }
 
-}  // namespace erodem::field
+} // namespace erodem::field

@@ -22,16 +22,11 @@ Vec3 mesh_point(const FieldMesh& m, std::int64_t p) {
   return {m.points[3 * p], m.points[3 * p + 1], m.points[3 * p + 2]};
 }
 
-}  // namespace
+} // namespace
 
 TetField::TetField(const FieldData& d, const std::string& origin)
-    : bins_(d.mesh.bins),
-      bounds_min_(d.mesh.bounds_min),
-      bounds_max_(d.mesh.bounds_max),
-      rho_(d.rho),
-      nu_(d.nu),
-      n_cells_(d.mesh.n_cells()),
-      origin_(origin) {
+    : bins_(d.mesh.bins), bounds_min_(d.mesh.bounds_min), bounds_max_(d.mesh.bounds_max),
+      rho_(d.rho), nu_(d.nu), n_cells_(d.mesh.n_cells()), origin_(origin) {
   const FieldMesh& m = d.mesh;
   const std::int64_t np = m.n_points(), nc = m.n_cells();
   if (np + nc >= std::int64_t{1} << 31)
@@ -44,7 +39,8 @@ TetField::TetField(const FieldData& d, const std::string& origin)
     if (!f) return;
     const int nk = f->components;
     for (std::int64_t p = 0; p < np; ++p)
-      for (int k = 0; k < nk; ++k) values_[p].v[offset + k] = f->point[nk * p + k];
+      for (int k = 0; k < nk; ++k)
+        values_[p].v[offset + k] = f->point[nk * p + k];
     for (std::int64_t c = 0; c < nc; ++c)
       for (int k = 0; k < nk; ++k)
         values_[np + c].v[offset + k] = f->cell[nk * c + k];
@@ -63,8 +59,8 @@ TetField::TetField(const FieldData& d, const std::string& origin)
   has_turbulence_ = k && eps;
 
   std::ostringstream s;
-  s << origin << " (case " << (d.source_case.empty() ? "?" : d.source_case) << ", time "
-    << d.time << ", " << nc << " cells, " << tets_.size() << " tets)";
+  s << origin << " (case " << (d.source_case.empty() ? "?" : d.source_case) << ", time " << d.time
+    << ", " << nc << " cells, " << tets_.size() << " tets)";
   source_ = s.str();
 }
 
@@ -76,7 +72,8 @@ void TetField::build_tets(const FieldMesh& m) {
     ++cf_off[m.owner[f] + 1];
     if (m.neighbour[f] >= 0) ++cf_off[m.neighbour[f] + 1];
   }
-  for (std::int64_t c = 0; c < nc; ++c) cf_off[c + 1] += cf_off[c];
+  for (std::int64_t c = 0; c < nc; ++c)
+    cf_off[c + 1] += cf_off[c];
   cf.resize(cf_off[nc]);
   {
     std::vector<std::int64_t> pos(cf_off.begin(), cf_off.end() - 1);
@@ -99,9 +96,9 @@ void TetField::build_tets(const FieldMesh& m) {
   std::vector<std::int32_t> face_first(2 * nf, -1);
 
   struct EdgeRef {
-    std::int64_t a, b;  // sorted mesh-point ids of the edge
+    std::int64_t a, b; // sorted mesh-point ids of the edge
     std::int32_t tet;
-    int face;           // local face of the tet (opposite vertex `face`)
+    int face; // local face of the tet (opposite vertex `face`)
     bool operator<(const EdgeRef& o) const { return a != o.a ? a < o.a : b < o.b; }
   };
   std::vector<EdgeRef> edges;
@@ -110,7 +107,8 @@ void TetField::build_tets(const FieldMesh& m) {
     cell_tets_[c] = t;
     const Vec3 centre{m.cell_centres[3 * c], m.cell_centres[3 * c + 1], m.cell_centres[3 * c + 2]};
     double* box = &cell_boxes_[6 * c];
-    for (int k = 0; k < 3; ++k) box[k] = box[3 + k] = centre[k];
+    for (int k = 0; k < 3; ++k)
+      box[k] = box[3 + k] = centre[k];
     edges.clear();
     for (std::int64_t i = cf_off[c]; i < cf_off[c + 1]; ++i) {
       const std::int64_t f = cf[i];
@@ -142,8 +140,8 @@ void TetField::build_tets(const FieldMesh& m) {
         const double det = dot(e1, c23);
         const double len = std::max({norm(e1), norm(e2), norm(e3)});
         if (!(std::fabs(det) > kDegenerateVolume * len * len * len))
-          throw FieldError(origin_ + ": cell " + std::to_string(c) + " face " +
-                           std::to_string(f) + " gives a degenerate tetrahedron (collinear " +
+          throw FieldError(origin_ + ": cell " + std::to_string(c) + " face " + std::to_string(f) +
+                           " gives a degenerate tetrahedron (collinear " +
                            "face points?); this mesh is not supported");
         // Rows of the inverse of the column matrix [e1 e2 e3] are (e2 x e3, e3 x e1, e1 x e2)/det.
         for (int k = 0; k < 3; ++k) {
@@ -200,7 +198,7 @@ std::int64_t TetField::walk(const Vec3& x, std::int64_t start, std::array<double
       if (l[k] < l[worst]) worst = k;
     if (l[worst] >= -kTolerance) return t;
     t = tet.nb[worst];
-    if (t < 0) return -1;  // left through the boundary: outside, or a non-convex detour
+    if (t < 0) return -1; // left through the boundary: outside, or a non-convex detour
   }
   return -1;
 }
@@ -210,16 +208,16 @@ std::int64_t TetField::locate_cold(const Vec3& x, std::array<double, 4>& l) cons
   for (int d = 0; d < 3; ++d) {
     const double s = (x[d] - bins_.origin[d]) / bins_.size[d];
     if (!(s >= -kTolerance && s <= static_cast<double>(bins_.dims[d]) + kTolerance)) return -1;
-    ijk[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(s)), 0,
-                                      bins_.dims[d] - 1);
+    ijk[d] =
+        std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(s)), 0, bins_.dims[d] - 1);
   }
   const std::int64_t b = ijk[0] + bins_.dims[0] * (ijk[1] + bins_.dims[1] * ijk[2]);
   for (std::int64_t i = bins_.offsets[b]; i < bins_.offsets[b + 1]; ++i) {
     const std::int64_t c = bins_.cells[i];
     const double* box = &cell_boxes_[6 * c];
     const double pad = kTolerance * (box[3] - box[0] + box[4] - box[1] + box[5] - box[2]);
-    if (x[0] < box[0] - pad || x[1] < box[1] - pad || x[2] < box[2] - pad ||
-        x[0] > box[3] + pad || x[1] > box[4] + pad || x[2] > box[5] + pad)
+    if (x[0] < box[0] - pad || x[1] < box[1] - pad || x[2] < box[2] - pad || x[0] > box[3] + pad ||
+        x[1] > box[4] + pad || x[2] > box[5] + pad)
       continue;
     for (std::int32_t t = cell_tets_[c]; t < cell_tets_[c + 1]; ++t) {
       barycentric(tets_[t], x, l);
@@ -262,8 +260,8 @@ Location TetField::sample(const Vec3& x, Hint& hint, GasSample& out) const {
 
 std::int64_t TetField::cell_of(Hint tet) const {
   if (tet < 0 || tet >= n_tets()) return -1;
-  const auto it = std::upper_bound(cell_tets_.begin(), cell_tets_.end(),
-                                   static_cast<std::int32_t>(tet));
+  const auto it =
+      std::upper_bound(cell_tets_.begin(), cell_tets_.end(), static_cast<std::int32_t>(tet));
   return static_cast<std::int64_t>(it - cell_tets_.begin()) - 1;
 }
 
@@ -278,4 +276,4 @@ std::unique_ptr<FrozenField> FrozenField::load(const std::string& path) {
   return std::make_unique<TetField>(data, path);
 }
 
-}  // namespace erodem::field
+} // namespace erodem::field

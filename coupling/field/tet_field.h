@@ -16,7 +16,7 @@
 namespace erodem::field {
 
 class TetField final : public FrozenField {
- public:
+public:
   // Builds the decomposition from validated data; `origin` names it in messages and source().
   TetField(const FieldData& data, const std::string& origin);
 
@@ -37,7 +37,7 @@ class TetField final : public FrozenField {
   // Walk only, from a valid tet `start`: -1 if it leaves through the boundary or runs out of
   // steps (locate() then falls back to the global search). For diagnostics and the benchmark.
   std::int64_t walk(const Vec3& x, std::int64_t start, std::array<double, 4>& weights) const;
-  std::int64_t cell_of(Hint tet) const;  // owning cell of a tet (a hint), -1 if invalid
+  std::int64_t cell_of(Hint tet) const; // owning cell of a tet (a hint), -1 if invalid
   std::int64_t n_tets() const { return static_cast<std::int64_t>(tets_.size()); }
   void prefetch(Hint hint) const override {
     if (hint < 0 || hint >= n_tets()) return;
@@ -45,8 +45,8 @@ class TetField final : public FrozenField {
     __builtin_prefetch(t);
     __builtin_prefetch(t + 64);
   }
-  bool has_turbulence() const { return has_turbulence_; }  // k and epsilon present
-  std::size_t memory_bytes() const;  // heap held by the decomposition, values and bins
+  bool has_turbulence() const { return has_turbulence_; } // k and epsilon present
+  std::size_t memory_bytes() const; // heap held by the decomposition, values and bins
 
   // Barycentric tolerance: a point this close to a tet face (in barycentric units) is inside,
   // so points exactly on faces, edges and vertices are found.
@@ -56,20 +56,20 @@ class TetField final : public FrozenField {
   // Interpolated values per vertex: U (3), vorticity (3), k, epsilon.
   static constexpr int kValuesPerVertex = 8;
 
- private:
+private:
   struct alignas(64) Tet {
-    double origin[3];       // vertex 0 = the cell centre [m]
-    double inv[9];          // row-major inverse of [v1-v0 | v2-v0 | v3-v0]: lambda_1..3
-    std::int32_t v[4];      // value-table vertex: mesh point p -> p, cell c -> n_points + c
-    std::int32_t nb[4];     // tet across the face opposite v[i], -1 on the boundary
+    double origin[3];   // vertex 0 = the cell centre [m]
+    double inv[9];      // row-major inverse of [v1-v0 | v2-v0 | v3-v0]: lambda_1..3
+    std::int32_t v[4];  // value-table vertex: mesh point p -> p, cell c -> n_points + c
+    std::int32_t nb[4]; // tet across the face opposite v[i], -1 on the boundary
   };
 
   void build_tets(const FieldMesh& m);
   void barycentric(const Tet& t, const Vec3& x, std::array<double, 4>& l) const;
 
   std::vector<Tet> tets_;
-  std::vector<std::int32_t> cell_tets_;  // CSR: tets of cell c in [cell_tets_[c], [c+1])
-  std::vector<double> cell_boxes_;       // 6 per cell: min xyz, max xyz [m]
+  std::vector<std::int32_t> cell_tets_; // CSR: tets of cell c in [cell_tets_[c], [c+1])
+  std::vector<double> cell_boxes_;      // 6 per cell: min xyz, max xyz [m]
   // One cache line per value-table vertex (the four gathers of an interpolation are 4 lines).
   struct alignas(64) VertexValues {
     double v[kValuesPerVertex];
@@ -83,4 +83,4 @@ class TetField final : public FrozenField {
   std::string source_, origin_;
 };
 
-}  // namespace erodem::field
+} // namespace erodem::field

@@ -20,7 +20,8 @@ std::string strip_comments(const std::string& s) {
   std::string out;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.compare(i, 2, "//") == 0) {
-      while (i < s.size() && s[i] != '\n') ++i;
+      while (i < s.size() && s[i] != '\n')
+        ++i;
       out += '\n';
     } else if (s.compare(i, 2, "/*") == 0) {
       const std::size_t end = s.find("*/", i + 2);
@@ -43,7 +44,7 @@ bool parse_double(const std::string& s, double& v) {
   }
 }
 
-}  // namespace
+} // namespace
 
 std::optional<std::string> read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -79,7 +80,8 @@ TimeDir select_time(const std::string& case_dir, std::optional<double> requested
     if (std::fabs(t.value - *requested) <= kTimeMatchTolerance * std::max(1.0, std::fabs(t.value)))
       return t;
   std::string names;
-  for (const TimeDir& t : times) names += (names.empty() ? "" : " ") + t.name;
+  for (const TimeDir& t : times)
+    names += (names.empty() ? "" : " ") + t.name;
   std::ostringstream req;
   req << *requested;
   throw CaseError("--time " + req.str() + ": no such time directory in '" + case_dir +
@@ -88,8 +90,7 @@ TimeDir select_time(const std::string& case_dir, std::optional<double> requested
 
 std::optional<double> dictionary_number(const std::string& text, const std::string& key) {
   const std::string clean = strip_comments(text);
-  const std::regex entry("(^|[\\s;{}])" + key +
-                         "\\s+(\\[[^\\]]*\\]\\s*)?([-+0-9.eE]+)\\s*;");
+  const std::regex entry("(^|[\\s;{}])" + key + "\\s+(\\[[^\\]]*\\]\\s*)?([-+0-9.eE]+)\\s*;");
   std::smatch m;
   if (!std::regex_search(clean, m, entry)) return std::nullopt;
   double v = 0;
@@ -113,7 +114,7 @@ Transport read_transport(const std::string& case_dir, std::optional<double> rho_
     const auto rho = dictionary_number(*text, "rho");
     if (!rho || !(*rho > 0))
       throw CaseError(path + ": no valid 'rho' entry (gas density > 0 in kg/m3; erodem-case "
-                      "writes it, or pass --rho)");
+                             "writes it, or pass --rho)");
     t.rho = *rho;
   }
   return t;
@@ -150,4 +151,4 @@ std::string openfoam_version(const std::string& case_dir, const std::string& tim
   return "unknown";
 }
 
-}  // namespace erodem::foam2h5
+} // namespace erodem::foam2h5

@@ -11,7 +11,7 @@
 namespace erodem::foam2h5 {
 
 class CaseError : public std::runtime_error {
- public:
+public:
   using std::runtime_error::runtime_error;
 };
 
@@ -27,8 +27,8 @@ std::vector<TimeDir> list_time_dirs(const std::string& case_dir);
 TimeDir select_time(const std::string& case_dir, std::optional<double> requested);
 
 struct Transport {
-  double nu = 0;   // [m2/s]
-  double rho = 0;  // [kg/m3]
+  double nu = 0;  // [m2/s]
+  double rho = 0; // [kg/m3]
 };
 // Reads nu (and rho unless rho_override is given) from constant/transportProperties.
 Transport read_transport(const std::string& case_dir, std::optional<double> rho_override);
@@ -44,4 +44,4 @@ std::string openfoam_version(const std::string& case_dir, const std::string& tim
 // Whole file as a string; nullopt if it does not exist.
 std::optional<std::string> read_text(const std::string& path);
 
-}  // namespace erodem::foam2h5
+} // namespace erodem::foam2h5

@@ -17,7 +17,8 @@ void print_summary(std::ostream& out, const field::FieldData& d, const std::stri
       << " cells; bins " << m.bins.dims[0] << "x" << m.bins.dims[1] << "x" << m.bins.dims[2]
       << "\n";
   double volume = 0;
-  for (double v : m.cell_volumes) volume += v;
+  for (double v : m.cell_volumes)
+    volume += v;
   out << std::setprecision(6) << "  box [m]: (" << m.bounds_min[0] << " " << m.bounds_min[1] << " "
       << m.bounds_min[2] << ") .. (" << m.bounds_max[0] << " " << m.bounds_max[1] << " "
       << m.bounds_max[2] << "), volume " << volume << " m3\n";
@@ -34,16 +35,18 @@ void print_summary(std::ostream& out, const field::FieldData& d, const std::stri
     double lo = INFINITY, hi = -INFINITY, mean = 0;
     for (std::int64_t c = 0; c < nc; ++c) {
       double v = 0;
-      for (int k = 0; k < f.components; ++k) v += f.cell[f.components * c + k] * f.cell[f.components * c + k];
+      for (int k = 0; k < f.components; ++k)
+        v += f.cell[f.components * c + k] * f.cell[f.components * c + k];
       v = f.components == 1 ? f.cell[c] : std::sqrt(v);
       lo = std::min(lo, v);
       hi = std::max(hi, v);
       mean += v * m.cell_volumes[c];
     }
-    out << "  " << std::left << std::setw(10) << f.name << std::right << (f.components == 3 ? "|.| " : "    ")
-        << "min " << std::setw(12) << lo << "  max " << std::setw(12) << hi << "  mean "
-        << std::setw(12) << mean / volume << "  [" << f.units << "]\n";
+    out << "  " << std::left << std::setw(10) << f.name << std::right
+        << (f.components == 3 ? "|.| " : "    ") << "min " << std::setw(12) << lo << "  max "
+        << std::setw(12) << hi << "  mean " << std::setw(12) << mean / volume << "  [" << f.units
+        << "]\n";
   }
 }
 
-}  // namespace erodem::foam2h5
+} // namespace erodem::foam2h5

@@ -10,4 +10,4 @@ namespace erodem::foam2h5 {
 
 void print_summary(std::ostream& out, const field::FieldData& data, const std::string& path);
 
-}  // namespace erodem::foam2h5
+} // namespace erodem::foam2h5

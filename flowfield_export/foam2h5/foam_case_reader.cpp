@@ -67,7 +67,8 @@ bool copy_array(vtkDataArray* a, vtkIdType n, int ncomp, std::vector<double>& ou
   if (!a || a->GetNumberOfTuples() != n || a->GetNumberOfComponents() != ncomp) return false;
   out.resize(static_cast<std::size_t>(n) * ncomp);
   for (vtkIdType i = 0; i < n; ++i)
-    for (int k = 0; k < ncomp; ++k) out[ncomp * i + k] = a->GetComponent(i, k);
+    for (int k = 0; k < ncomp; ++k)
+      out[ncomp * i + k] = a->GetComponent(i, k);
   return true;
 }
 
@@ -75,8 +76,11 @@ void build_faces(vtkUnstructuredGrid* grid, FieldMesh& m,
                  std::unordered_map<std::string, std::int64_t>& face_index) {
   const vtkIdType nc = grid->GetNumberOfCells(), np = grid->GetNumberOfPoints();
   m.points.resize(3 * np);
-  for (vtkIdType p = 0; p < np; ++p) grid->GetPoint(p, &m.points[3 * p]);
-  auto pt = [&](std::int64_t p) { return Vec3{m.points[3 * p], m.points[3 * p + 1], m.points[3 * p + 2]}; };
+  for (vtkIdType p = 0; p < np; ++p)
+    grid->GetPoint(p, &m.points[3 * p]);
+  auto pt = [&](std::int64_t p) {
+    return Vec3{m.points[3 * p], m.points[3 * p + 1], m.points[3 * p + 2]};
+  };
 
   m.face_offsets.assign(1, 0);
   auto cell = vtkSmartPointer<vtkGenericCell>::New();
@@ -87,13 +91,15 @@ void build_faces(vtkUnstructuredGrid* grid, FieldMesh& m,
       throw CaseError("internal mesh cell " + std::to_string(c) + " is not a 3-D cell");
     Vec3 cc{0, 0, 0};
     const vtkIdType ncp = cell->GetNumberOfPoints();
-    for (vtkIdType i = 0; i < ncp; ++i) cc = field::add(cc, pt(cell->GetPointId(i)));
+    for (vtkIdType i = 0; i < ncp; ++i)
+      cc = field::add(cc, pt(cell->GetPointId(i)));
     cc = field::scale(cc, 1.0 / static_cast<double>(ncp));
     for (int j = 0; j < cell->GetNumberOfFaces(); ++j) {
       vtkCell* face = cell->GetFace(j);
       const vtkIdType n = face->GetNumberOfPoints();
       ids.resize(n);
-      for (vtkIdType i = 0; i < n; ++i) ids[i] = face->GetPointId(i);
+      for (vtkIdType i = 0; i < n; ++i)
+        ids[i] = face->GetPointId(i);
       const std::string key = key_of(ids);
       auto [it, inserted] = face_index.emplace(key, m.n_faces());
       if (!inserted) {
@@ -126,7 +132,8 @@ void assign_patches(vtkMultiBlockDataSet* out, FieldMesh& m,
                     const std::unordered_map<std::string, std::int64_t>& face_index) {
   std::unordered_map<std::string, std::int64_t> point_of;
   point_of.reserve(m.n_points());
-  for (std::int64_t p = 0; p < m.n_points(); ++p) point_of.emplace(coord_key(&m.points[3 * p]), p);
+  for (std::int64_t p = 0; p < m.n_points(); ++p)
+    point_of.emplace(coord_key(&m.points[3 * p]), p);
 
   auto it = vtkSmartPointer<vtkDataObjectTreeIterator>::New();
   it->SetDataSet(out);
@@ -161,7 +168,7 @@ void assign_patches(vtkMultiBlockDataSet* out, FieldMesh& m,
       throw CaseError("boundary face " + std::to_string(f) + " belongs to no patch");
 }
 
-}  // namespace
+} // namespace
 
 void read_foam_case(const std::string& case_dir, const TimeDir& time, field::FieldData& data) {
   check_case_layout(case_dir, time);
@@ -169,7 +176,7 @@ void read_foam_case(const std::string& case_dir, const TimeDir& time, field::Fie
   auto reader = vtkSmartPointer<vtkOpenFOAMReader>::New();
   reader->SetFileName((fs::path(case_dir) / "system" / "controlDict").c_str());
   reader->SkipZeroTimeOff();
-  reader->CreateCellToPointOn();  // point values with boundary values (no-slip on walls)
+  reader->CreateCellToPointOn(); // point values with boundary values (no-slip on walls)
   reader->DecomposePolyhedraOff();
   reader->ReadZonesOff();
   reader->Use64BitFloatsOn();
@@ -232,4 +239,4 @@ void read_foam_case(const std::string& case_dir, const TimeDir& time, field::Fie
   }
 }
 
-}  // namespace erodem::foam2h5
+} // namespace erodem::foam2h5

@@ -17,4 +17,4 @@ inline const char* const kExportedFields[] = {"U", "p", "k", "epsilon", "nut", "
 // Fills data.mesh (topology + geometry) and data.fields; leaves the provenance attributes alone.
 void read_foam_case(const std::string& case_dir, const TimeDir& time, field::FieldData& data);
 
-}  // namespace erodem::foam2h5
+} // namespace erodem::foam2h5

@@ -87,17 +87,20 @@ int convert(const Options& o) {
   namespace field = erodem::field;
   namespace f2h = erodem::foam2h5;
   std::string case_dir = o.case_dir;
-  while (case_dir.size() > 1 && case_dir.back() == '/') case_dir.pop_back();
+  while (case_dir.size() > 1 && case_dir.back() == '/')
+    case_dir.pop_back();
   field::FieldData data;
   if (!std::filesystem::exists(case_dir))
     throw f2h::CaseError("case directory '" + case_dir + "' does not exist");
   if (!std::filesystem::is_directory(case_dir))
-    throw f2h::CaseError("case '" + case_dir + "' is not a directory (give the OpenFOAM case "
+    throw f2h::CaseError("case '" + case_dir +
+                         "' is not a directory (give the OpenFOAM case "
                          "directory, not a file in it)");
   const f2h::TimeDir time = f2h::select_time(case_dir, o.time);
   const f2h::Transport gas = f2h::read_transport(case_dir, o.rho);
   f2h::read_foam_case(case_dir, time, data);
-  if (!data.find("vorticity")) data.fields.push_back(f2h::compute_vorticity(data.mesh, *data.find("U")));
+  if (!data.find("vorticity"))
+    data.fields.push_back(f2h::compute_vorticity(data.mesh, *data.find("U")));
   for (const char* name : {"p", "k", "epsilon", "nut"})
     if (!data.find(name))
       std::cerr << "foam2h5: warning: case has no " << name << " at time " << time.name
@@ -117,7 +120,7 @@ int convert(const Options& o) {
   return 0;
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);

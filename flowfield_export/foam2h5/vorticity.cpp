@@ -11,18 +11,22 @@ using field::Vec3;
 
 field::FieldArray compute_vorticity(const field::FieldMesh& m, const field::FieldArray& U) {
   const std::int64_t nc = m.n_cells(), np = m.n_points(), nf = m.n_faces();
-  std::vector<std::array<double, 9>> grad(nc, std::array<double, 9>{});  // G[i*3+j] = dU_j/dx_i
+  std::vector<std::array<double, 9>> grad(nc, std::array<double, 9>{}); // G[i*3+j] = dU_j/dx_i
   std::vector<double> vol(nc, 0.0);
-  auto pt = [&](std::int64_t p) { return Vec3{m.points[3 * p], m.points[3 * p + 1], m.points[3 * p + 2]}; };
+  auto pt = [&](std::int64_t p) {
+    return Vec3{m.points[3 * p], m.points[3 * p + 1], m.points[3 * p + 2]};
+  };
   for (std::int64_t f = 0; f < nf; ++f) {
     const std::int64_t b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
     const std::int64_t p0 = m.face_points[b];
     for (std::int64_t j = 1; j + 1 < n; ++j) {
       const std::int64_t p1 = m.face_points[b + j], p2 = m.face_points[b + j + 1];
-      const Vec3 S = field::scale(field::cross(field::sub(pt(p1), pt(p0)), field::sub(pt(p2), pt(p0))), 0.5);
+      const Vec3 S =
+          field::scale(field::cross(field::sub(pt(p1), pt(p0)), field::sub(pt(p2), pt(p0))), 0.5);
       const Vec3 xc = field::scale(field::add(field::add(pt(p0), pt(p1)), pt(p2)), 1.0 / 3.0);
       double u[3];
-      for (int k = 0; k < 3; ++k) u[k] = (U.point[3 * p0 + k] + U.point[3 * p1 + k] + U.point[3 * p2 + k]) / 3.0;
+      for (int k = 0; k < 3; ++k)
+        u[k] = (U.point[3 * p0 + k] + U.point[3 * p1 + k] + U.point[3 * p2 + k]) / 3.0;
       for (int side = 0; side < 2; ++side) {
         const std::int64_t c = side == 0 ? m.owner[f] : m.neighbour[f];
         if (c < 0) continue;
@@ -30,7 +34,8 @@ field::FieldArray compute_vorticity(const field::FieldMesh& m, const field::Fiel
         const Vec3 cc{m.cell_centres[3 * c], m.cell_centres[3 * c + 1], m.cell_centres[3 * c + 2]};
         vol[c] += sign * field::dot(field::sub(xc, cc), S) / 3.0;
         for (int i = 0; i < 3; ++i)
-          for (int k = 0; k < 3; ++k) grad[c][3 * i + k] += sign * S[i] * u[k];
+          for (int k = 0; k < 3; ++k)
+            grad[c][3 * i + k] += sign * S[i] * u[k];
       }
     }
   }
@@ -53,13 +58,15 @@ field::FieldArray compute_vorticity(const field::FieldMesh& m, const field::Fiel
       const std::int64_t p = m.face_points[i];
       for (std::int64_t c : {m.owner[f], m.neighbour[f]}) {
         if (c < 0) continue;
-        for (int k = 0; k < 3; ++k) w.point[3 * p + k] += w.cell[3 * c + k];
+        for (int k = 0; k < 3; ++k)
+          w.point[3 * p + k] += w.cell[3 * c + k];
         weight[p] += 1.0;
       }
     }
   for (std::int64_t p = 0; p < np; ++p)
-    for (int k = 0; k < 3; ++k) w.point[3 * p + k] /= weight[p] > 0 ? weight[p] : 1.0;
+    for (int k = 0; k < 3; ++k)
+      w.point[3 * p + k] /= weight[p] > 0 ? weight[p] : 1.0;
   return w;
 }
 
-}  // namespace erodem::foam2h5
+} // namespace erodem::foam2h5

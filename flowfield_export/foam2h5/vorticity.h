@@ -11,4 +11,4 @@ namespace erodem::foam2h5 {
 
 field::FieldArray compute_vorticity(const field::FieldMesh& mesh, const field::FieldArray& U);
 
-}  // namespace erodem::foam2h5
+} // namespace erodem::foam2h5

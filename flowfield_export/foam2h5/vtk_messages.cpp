@@ -11,7 +11,7 @@ namespace erodem::foam2h5 {
 namespace {
 
 class CapturingWindow : public vtkOutputWindow {
- public:
+public:
   static CapturingWindow* New();
   vtkTypeMacro(CapturingWindow, vtkOutputWindow);
   void DisplayErrorText(const char* t) override { errors.emplace_back(t ? t : ""); }
@@ -46,7 +46,7 @@ std::string condense(const std::string& raw) {
   return out;
 }
 
-}  // namespace
+} // namespace
 
 VtkMessages::VtkMessages() {
   g_window = CapturingWindow::New();
@@ -61,7 +61,9 @@ VtkMessages::~VtkMessages() {
   g_window = nullptr;
 }
 
-bool VtkMessages::has_errors() const { return !g_window->errors.empty(); }
+bool VtkMessages::has_errors() const {
+  return !g_window->errors.empty();
+}
 
 std::string VtkMessages::first() const {
   if (!g_window->errors.empty()) return condense(g_window->errors.front());
@@ -74,4 +76,4 @@ void VtkMessages::clear() {
   g_window->warnings.clear();
 }
 
-}  // namespace erodem::foam2h5
+} // namespace erodem::foam2h5

@@ -9,7 +9,7 @@ namespace erodem::foam2h5 {
 
 // Installs a capturing vtkOutputWindow for the lifetime of this object.
 class VtkMessages {
- public:
+public:
   VtkMessages();
   ~VtkMessages();
   VtkMessages(const VtkMessages&) = delete;
@@ -21,4 +21,4 @@ class VtkMessages {
   void clear();
 };
 
-}  // namespace erodem::foam2h5
+} // namespace erodem::foam2h5

@@ -16,7 +16,9 @@
 namespace erodem::field {
 namespace {
 
-std::string temp_path(const std::string& name) { return test::scratch_path(name); }
+std::string temp_path(const std::string& name) {
+  return test::scratch_path(name);
+}
 
 std::string written_box(const std::string& name) {
   const std::string path = temp_path(name);
@@ -34,7 +36,8 @@ void expect_field_error(const std::string& path, std::initializer_list<const cha
     const std::string msg = e.what();
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
     EXPECT_NE(msg.find(path), std::string::npos) << msg;
-    for (const char* w : words) EXPECT_NE(msg.find(w), std::string::npos) << "'" << w << "' not in: " << msg;
+    for (const char* w : words)
+      EXPECT_NE(msg.find(w), std::string::npos) << "'" << w << "' not in: " << msg;
   }
 }
 
@@ -77,7 +80,8 @@ TEST(FieldH5, RoundTripKeepsEverything) {
 TEST(FieldH5, BoxGeometryIsExact) {
   // 3x3x3 cubes of 1 cm: every cell volume 1e-6 m3, centres at (i + 1/2) h.
   const FieldMesh m = test::box_mesh(3, 3, 3, 0.01);
-  for (std::int64_t c = 0; c < m.n_cells(); ++c) EXPECT_NEAR(m.cell_volumes[c], 1e-6, 1e-18);
+  for (std::int64_t c = 0; c < m.n_cells(); ++c)
+    EXPECT_NEAR(m.cell_volumes[c], 1e-6, 1e-18);
   EXPECT_NEAR(m.cell_centres[0], 0.005, 1e-15);
   EXPECT_NEAR(m.cell_centres[3 * 26 + 2], 0.025, 1e-15);
 }
@@ -90,11 +94,14 @@ TEST(FieldH5, WriterRefusesNaN) {
     write_field_h5(path, d);
     ADD_FAILURE() << "NaN written";
   } catch (const FieldError& e) {
-    EXPECT_NE(std::string(e.what()).find("field k holds a non-finite value"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("field k holds a non-finite value"), std::string::npos)
+        << e.what();
   }
 }
 
-TEST(FieldH5, MissingFile) { expect_field_error(temp_path("no_such_file.h5"), {"cannot open file"}); }
+TEST(FieldH5, MissingFile) {
+  expect_field_error(temp_path("no_such_file.h5"), {"cannot open file"});
+}
 
 TEST(FieldH5, NotAnHdf5File) {
   const std::string path = temp_path("text.h5");
@@ -157,7 +164,8 @@ TEST(FieldH5, WrongShape) {
     f.unlink("/fields/cell/U");
     hsize_t dims[2] = {27, 2};
     std::vector<double> zeros(54, 0.0);
-    H5::DataSet ds = f.createDataSet("/fields/cell/U", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, dims));
+    H5::DataSet ds =
+        f.createDataSet("/fields/cell/U", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, dims));
     ds.write(zeros.data(), H5::PredType::NATIVE_DOUBLE);
     H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
     ds.createAttribute("units", t, H5::DataSpace(H5S_SCALAR)).write(t, std::string("m/s"));
@@ -224,11 +232,12 @@ TEST(FieldH5, LinearFieldOnBoxIsExact) {
     GasSample s;
     ASSERT_EQ(f->sample(x, h, s), Location::Inside);
     const Vec3 u = lin.U(x);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(s.U[k], u[k], 1e-12 * std::fabs(u[k]) + 1e-12);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(s.U[k], u[k], 1e-12 * std::fabs(u[k]) + 1e-12);
   }
   // 27 cubes, each split into 6 faces x 2 triangles = 12 tets.
   EXPECT_EQ(dynamic_cast<const TetField&>(*f).n_tets(), 27 * 12);
 }
 
-}  // namespace
-}  // namespace erodem::field
+} // namespace
+} // namespace erodem::field

@@ -21,8 +21,8 @@ const std::string kFoam2h5 = ERODEM_FOAM2H5;
 
 struct CliRun {
   int status;
-  std::string output;       // stdout + stderr
-  std::string error_line;   // the one "foam2h5: ..." line that is not a warning
+  std::string output;     // stdout + stderr
+  std::string error_line; // the one "foam2h5: ..." line that is not a warning
   int error_lines;
 };
 
@@ -30,7 +30,8 @@ CliRun run(const std::string& args) {
   CliRun r{};
   FILE* p = popen((kFoam2h5 + " " + args + " 2>&1").c_str(), "r");
   std::array<char, 4096> buf;
-  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  while (fgets(buf.data(), buf.size(), p))
+    r.output += buf.data();
   const int st = pclose(p);
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
   std::istringstream lines(r.output);
@@ -113,7 +114,7 @@ TEST(Foam2h5, MissingRhoNeedsOption) {
   ASSERT_EQ(ok.status, 0) << ok.output;
   const FieldData d = read_field_h5(c + "/f.h5");
   EXPECT_EQ(d.rho, 1.25);
-  EXPECT_EQ(d.nu, 1.6e-05);  // the dimensioned form "nu [dims] value;" is read too
+  EXPECT_EQ(d.nu, 1.6e-05); // the dimensioned form "nu [dims] value;" is read too
 }
 
 TEST(Foam2h5, UnknownTime) {
@@ -141,10 +142,10 @@ TEST(Foam2h5, ExportCarriesNoSlipWallPointsAndProvenance) {
   std::ofstream(c + "/constant/erodem_bend.json") << "{\"radius_m\": 0.06, \"angle_deg\": 90}\n";
   const CliRun r = run(c + " -o " + c + "/f.h5");
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("3696 cells"), std::string::npos) << r.output;  // the printed summary
+  EXPECT_NE(r.output.find("3696 cells"), std::string::npos) << r.output; // the printed summary
   const FieldData d = read_field_h5(c + "/f.h5");
   EXPECT_EQ(d.bend_json, "{\"radius_m\": 0.06, \"angle_deg\": 90}\n");
-  EXPECT_EQ(d.openfoam_version, "OPENFOAM=1912 patch=200626");  // from log.blockMesh's header
+  EXPECT_EQ(d.openfoam_version, "OPENFOAM=1912 patch=200626"); // from log.blockMesh's header
   EXPECT_EQ(d.time, 0.0);
   EXPECT_NE(d.source_case.find("foam2h5_good"), std::string::npos);
   ASSERT_NE(d.find("p"), nullptr);
@@ -152,11 +153,12 @@ TEST(Foam2h5, ExportCarriesNoSlipWallPointsAndProvenance) {
   // 0/U: internal (0 10 0), walls noSlip: points on the walls only (not the inlet/outlet rims)
   // carry U = 0, interior points the uniform 10 m/s.
   const FieldMesh& m = d.mesh;
-  std::vector<int> on(m.n_points(), 0);  // bit 1: wall, bit 2: inlet/outlet
+  std::vector<int> on(m.n_points(), 0); // bit 1: wall, bit 2: inlet/outlet
   for (std::int64_t f = 0; f < m.n_faces(); ++f) {
     if (m.face_patch[f] < 0) continue;
     const int bit = m.patch_names[m.face_patch[f]] == "walls" ? 1 : 2;
-    for (std::int64_t i = m.face_offsets[f]; i < m.face_offsets[f + 1]; ++i) on[m.face_points[i]] |= bit;
+    for (std::int64_t i = m.face_offsets[f]; i < m.face_offsets[f + 1]; ++i)
+      on[m.face_points[i]] |= bit;
   }
   const FieldArray& U = *d.find("U");
   int walls = 0, interior = 0;
@@ -173,12 +175,13 @@ TEST(Foam2h5, ExportCarriesNoSlipWallPointsAndProvenance) {
   EXPECT_GT(walls, 500);
   EXPECT_GT(interior, 2000);
   ASSERT_NE(d.find("vorticity"), nullptr);
-  EXPECT_NE(d.find("vorticity")->note.find("foam2h5"), std::string::npos);  // computed fallback
+  EXPECT_NE(d.find("vorticity")->note.find("foam2h5"), std::string::npos); // computed fallback
 }
 
 TEST(Foam2h5, UsesOpenFOAMsVorticityWhenPresent) {
   const std::string c = case_copy("vort");
-  const std::string cmd = "cd " + c + " && postProcess -func vorticity -time 0 > log.vorticity 2>&1";
+  const std::string cmd =
+      "cd " + c + " && postProcess -func vorticity -time 0 > log.vorticity 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "postProcess failed, see " << c << "/log.vorticity";
   ASSERT_TRUE(fs::exists(c + "/0/vorticity"));
   const CliRun r = run(c + " -o " + c + "/f.h5");
@@ -188,5 +191,5 @@ TEST(Foam2h5, UsesOpenFOAMsVorticityWhenPresent) {
   EXPECT_NE(d.find("vorticity")->note.find("OpenFOAM"), std::string::npos);
 }
 
-}  // namespace
-}  // namespace erodem::field
+} // namespace
+} // namespace erodem::field

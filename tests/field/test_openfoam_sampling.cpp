@@ -31,7 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kPoints = 1000;
-constexpr double kAgreement = 0.005;  // of the bulk velocity (issue 2)
+constexpr double kAgreement = 0.005; // of the bulk velocity (issue 2)
 
 TEST(OpenFOAMSampling, CellPointAgreesWithinHalfAPercentOfBulk) {
   const char* env = std::getenv("ERODEM_SOLVED_RUN");
@@ -57,8 +57,10 @@ TEST(OpenFOAMSampling, CellPointAgreesWithinHalfAPercentOfBulk) {
     d << std::setprecision(17)
       << "FoamFile { version 2.0; format ascii; class dictionary; object sampleCloud; }\n"
          "functions { cloud { type sets; libs (\"libsampling.so\"); interpolationScheme cellPoint;"
-         " setFormat raw; writePrecision 12; fields (U); sets ( pts { type cloud; axis xyz; points (";
-    for (const Vec3& x : pts) d << "(" << x[0] << " " << x[1] << " " << x[2] << ")\n";
+         " setFormat raw; writePrecision 12; fields (U); sets ( pts { type cloud; axis xyz; points "
+         "(";
+    for (const Vec3& x : pts)
+      d << "(" << x[0] << " " << x[1] << " " << x[2] << ")\n";
     d << "); } ); } }\n";
   }
   const std::string cmd = "cd " + dir + " && postProcess -dict system/sampleCloud -time " +
@@ -71,18 +73,20 @@ TEST(OpenFOAMSampling, CellPointAgreesWithinHalfAPercentOfBulk) {
   const FieldArray& U = *data.find("U");
   double bulk = 0, volume = 0;
   for (std::int64_t c = 0; c < data.mesh.n_cells(); ++c) {
-    bulk += std::hypot(U.cell[3 * c], U.cell[3 * c + 1], U.cell[3 * c + 2]) * data.mesh.cell_volumes[c];
+    bulk +=
+        std::hypot(U.cell[3 * c], U.cell[3 * c + 1], U.cell[3 * c + 2]) * data.mesh.cell_volumes[c];
     volume += data.mesh.cell_volumes[c];
   }
   bulk /= volume;
 
   // Cells touching a rim point (see the file header).
   const FieldMesh& m = data.mesh;
-  std::vector<int> touch(m.n_points(), 0);  // bit 1: on walls, bit 2: on inlet/outlet
+  std::vector<int> touch(m.n_points(), 0); // bit 1: on walls, bit 2: on inlet/outlet
   for (std::int64_t f = 0; f < m.n_faces(); ++f) {
     if (m.face_patch[f] < 0) continue;
     const int bit = m.patch_names[m.face_patch[f]] == "walls" ? 1 : 2;
-    for (std::int64_t i = m.face_offsets[f]; i < m.face_offsets[f + 1]; ++i) touch[m.face_points[i]] |= bit;
+    for (std::int64_t i = m.face_offsets[f]; i < m.face_offsets[f + 1]; ++i)
+      touch[m.face_points[i]] |= bit;
   }
   std::vector<char> rim_cell(m.n_cells(), 0);
   for (std::int64_t f = 0; f < m.n_faces(); ++f)
@@ -98,7 +102,9 @@ TEST(OpenFOAMSampling, CellPointAgreesWithinHalfAPercentOfBulk) {
   double x, y, z, ux, uy, uz;
   while (in >> x >> y >> z >> ux >> uy >> uz) {
     // The cloud lists the points OpenFOAM found, in the given order.
-    while (next < pts.size() && std::hypot(pts[next][0] - x, pts[next][1] - y, pts[next][2] - z) > 1e-9) ++next;
+    while (next < pts.size() &&
+           std::hypot(pts[next][0] - x, pts[next][1] - y, pts[next][2] - z) > 1e-9)
+      ++next;
     ASSERT_LT(next, pts.size()) << "sample point (" << x << " " << y << " " << z << ") not matched";
     Hint h = kNoHint;
     GasSample s;
@@ -106,22 +112,23 @@ TEST(OpenFOAMSampling, CellPointAgreesWithinHalfAPercentOfBulk) {
     const double d = std::hypot(s.U[0] - ux, s.U[1] - uy, s.U[2] - uz) / bulk;
     (rim_cell[tets.cell_of(h)] ? rim_dev : dev).push_back(d);
     if (d > kAgreement)
-      std::cout << "point (" << x << " " << y << " " << z << ")" << (rim_cell[tets.cell_of(h)] ? " [rim cell]" : "")
-                << ": ours (" << s.U[0] << " " << s.U[1] << " " << s.U[2] << "), OpenFOAM (" << ux
-                << " " << uy << " " << uz << ")\n";
+      std::cout << "point (" << x << " " << y << " " << z << ")"
+                << (rim_cell[tets.cell_of(h)] ? " [rim cell]" : "") << ": ours (" << s.U[0] << " "
+                << s.U[1] << " " << s.U[2] << "), OpenFOAM (" << ux << " " << uy << " " << uz
+                << ")\n";
     ++next;
   }
   ASSERT_GE(dev.size() + rim_dev.size(), 0.99 * kPoints) << "OpenFOAM found too few of the points";
   ASSERT_GE(dev.size(), 0.95 * kPoints) << "too many samples in rim cells";
   std::sort(dev.begin(), dev.end());
   const double mean = std::accumulate(dev.begin(), dev.end(), 0.0) / dev.size();
-  std::cout << "bulk " << bulk << " m/s; |dU|/U_bulk over " << dev.size() << " points: mean " << mean
-            << ", 99th percentile " << dev[dev.size() * 99 / 100] << ", max " << dev.back() << "; "
-            << rim_dev.size() << " more in rim cells, max "
+  std::cout << "bulk " << bulk << " m/s; |dU|/U_bulk over " << dev.size() << " points: mean "
+            << mean << ", 99th percentile " << dev[dev.size() * 99 / 100] << ", max " << dev.back()
+            << "; " << rim_dev.size() << " more in rim cells, max "
             << (rim_dev.empty() ? 0.0 : *std::max_element(rim_dev.begin(), rim_dev.end())) << "\n";
   EXPECT_LT(dev.back(), kAgreement);
   fs::remove_all(dir);
 }
 
-}  // namespace
-}  // namespace erodem::field
+} // namespace
+} // namespace erodem::field

@@ -17,7 +17,7 @@
 
 namespace erodem::field::test {
 
-inline const std::string kBend90Dir = ERODEM_BEND90_DIR;  // made by make_bend90_case.sh
+inline const std::string kBend90Dir = ERODEM_BEND90_DIR; // made by make_bend90_case.sh
 inline const std::string kBend90Field = kBend90Dir + "/field.h5";
 
 // A scratch path unique to this process: ctest runs tests in parallel, and other build trees'
@@ -44,7 +44,8 @@ struct LinearField {
   }
   static Vec3 affine(const Vec3& a, const double M[3][3], const Vec3& x) {
     Vec3 r;
-    for (int i = 0; i < 3; ++i) r[i] = a[i] + M[i][0] * x[0] + M[i][1] * x[1] + M[i][2] * x[2];
+    for (int i = 0; i < 3; ++i)
+      r[i] = a[i] + M[i][0] * x[0] + M[i][1] * x[1] + M[i][2] * x[2];
     return r;
   }
 };
@@ -63,11 +64,13 @@ inline void set_linear_fields(FieldData& d, const LinearField& lin) {
     f.units = expected_units(name);
     for (std::int64_t p = 0; p < m.n_points(); ++p) {
       const auto v = value(row(m.points, p));
-      for (int k = 0; k < nk; ++k) f.point.push_back(v[k]);
+      for (int k = 0; k < nk; ++k)
+        f.point.push_back(v[k]);
     }
     for (std::int64_t c = 0; c < m.n_cells(); ++c) {
       const auto v = value(row(m.cell_centres, c));
-      for (int k = 0; k < nk; ++k) f.cell.push_back(v[k]);
+      for (int k = 0; k < nk; ++k)
+        f.cell.push_back(v[k]);
     }
     return f;
   };
@@ -99,12 +102,14 @@ inline std::vector<Vec3> random_interior_points(const FieldMesh& m, int n, unsig
     for (std::int64_t p : cell_points[c]) {
       const double w = u01(rng);
       const Vec3 x = row(m.points, p);
-      for (int k = 0; k < 3; ++k) q[k] += w * x[k];
+      for (int k = 0; k < 3; ++k)
+        q[k] += w * x[k];
       wsum += w;
     }
     const double s = 0.95 * u01(rng);
     Vec3 x;
-    for (int k = 0; k < 3; ++k) x[k] = centre[k] + s * (q[k] / wsum - centre[k]);
+    for (int k = 0; k < 3; ++k)
+      x[k] = centre[k] + s * (q[k] / wsum - centre[k]);
     out.push_back(x);
   }
   return out;
@@ -133,7 +138,7 @@ inline std::vector<double> read_foam_internal_field(const std::string& path, int
   return v;
 }
 
-}  // namespace erodem::field::test
+} // namespace erodem::field::test
 
 namespace erodem::field::test {
 
@@ -141,11 +146,14 @@ namespace erodem::field::test {
 // boundary faces on one patch "walls"; geometry computed. Faces point out of their owner.
 inline FieldMesh box_mesh(int nx, int ny, int nz, double h) {
   FieldMesh m;
-  auto P = [&](int i, int j, int k) { return std::int64_t(i) + (nx + 1) * (std::int64_t(j) + (ny + 1) * k); };
+  auto P = [&](int i, int j, int k) {
+    return std::int64_t(i) + (nx + 1) * (std::int64_t(j) + (ny + 1) * k);
+  };
   auto C = [&](int i, int j, int k) { return std::int64_t(i) + nx * (std::int64_t(j) + ny * k); };
   for (int k = 0; k <= nz; ++k)
     for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i) m.points.insert(m.points.end(), {i * h, j * h, k * h});
+      for (int i = 0; i <= nx; ++i)
+        m.points.insert(m.points.end(), {i * h, j * h, k * h});
   m.face_offsets.push_back(0);
   auto add = [&](std::array<std::int64_t, 4> q, std::int64_t lo, std::int64_t hi, int n_along,
                  int idx) {
@@ -199,21 +207,22 @@ inline FieldData box_field(int n = 3, double h = 0.01) {
   return d;
 }
 
-}  // namespace erodem::field::test
+} // namespace erodem::field::test
 
 namespace erodem::field::test {
 
 // Removes this process's scratch files and directories when the test program ends.
 class ScratchCleaner : public ::testing::Environment {
- public:
+public:
   void TearDown() override {
     const std::string prefix = "erodem_field_" + std::to_string(::getpid()) + "_";
     std::error_code ec;
     for (const auto& e : std::filesystem::directory_iterator(::testing::TempDir(), ec))
-      if (e.path().filename().string().rfind(prefix, 0) == 0) std::filesystem::remove_all(e.path(), ec);
+      if (e.path().filename().string().rfind(prefix, 0) == 0)
+        std::filesystem::remove_all(e.path(), ec);
   }
 };
 inline ::testing::Environment* const kScratchCleaner =
     ::testing::AddGlobalTestEnvironment(new ScratchCleaner);
 
-}  // namespace erodem::field::test
+} // namespace erodem::field::test

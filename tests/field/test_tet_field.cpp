@@ -19,7 +19,7 @@ namespace {
 using test::LinearField;
 
 constexpr int kRandomPoints = 10000;
-constexpr double kRelTol = 1e-9;  // issue 2: "reproduces it to 1e-9 relative"
+constexpr double kRelTol = 1e-9; // issue 2: "reproduces it to 1e-9 relative"
 
 double rel_err(const Vec3& got, const Vec3& want) {
   const double d = std::hypot(got[0] - want[0], got[1] - want[1], got[2] - want[2]);
@@ -27,7 +27,7 @@ double rel_err(const Vec3& got, const Vec3& want) {
 }
 
 class Bend90 : public ::testing::Test {
- protected:
+protected:
   static void SetUpTestSuite() {
     data_ = new FieldData(read_field_h5(test::kBend90Field));
     test::set_linear_fields(*data_, LinearField{});
@@ -60,8 +60,10 @@ TEST_F(Bend90, MeshMatchesOpenFOAM) {
   std::int64_t internal = 0;
   std::vector<int> per_patch(m.patch_names.size(), 0);
   for (std::int64_t f = 0; f < m.n_faces(); ++f) {
-    if (m.neighbour[f] >= 0) ++internal;
-    else ++per_patch[m.face_patch[f]];
+    if (m.neighbour[f] >= 0)
+      ++internal;
+    else
+      ++per_patch[m.face_patch[f]];
   }
   EXPECT_EQ(internal, 10620);
   ASSERT_EQ(m.patch_names, (std::vector<std::string>{"inlet", "outlet", "walls"}));
@@ -71,17 +73,20 @@ TEST_F(Bend90, MeshMatchesOpenFOAM) {
 TEST_F(Bend90, CellCentresAndVolumesMatchOpenFOAM) {
   // OpenFOAM's postProcess -func writeCellCentres / writeCellVolumes (run by the fixture script)
   // are the independent reference. Points pass through VTK as float32 (~1e-8 m here).
-  const std::vector<double> C = test::read_foam_internal_field(test::kBend90Dir + "/reference/C", 3);
-  const std::vector<double> V = test::read_foam_internal_field(test::kBend90Dir + "/reference/V", 1);
+  const std::vector<double> C =
+      test::read_foam_internal_field(test::kBend90Dir + "/reference/C", 3);
+  const std::vector<double> V =
+      test::read_foam_internal_field(test::kBend90Dir + "/reference/V", 1);
   const FieldMesh& m = data_->mesh;
   ASSERT_EQ(static_cast<std::int64_t>(C.size()), 3 * m.n_cells());
   ASSERT_EQ(static_cast<std::int64_t>(V.size()), m.n_cells());
   double max_dc = 0, max_dv = 0;
   for (std::int64_t c = 0; c < m.n_cells(); ++c) {
-    for (int k = 0; k < 3; ++k) max_dc = std::max(max_dc, std::fabs(C[3 * c + k] - m.cell_centres[3 * c + k]));
+    for (int k = 0; k < 3; ++k)
+      max_dc = std::max(max_dc, std::fabs(C[3 * c + k] - m.cell_centres[3 * c + k]));
     max_dv = std::max(max_dv, std::fabs(V[c] - m.cell_volumes[c]) / V[c]);
   }
-  EXPECT_LT(max_dc, 1e-7);  // [m], cells are ~3 mm
+  EXPECT_LT(max_dc, 1e-7); // [m], cells are ~3 mm
   EXPECT_LT(max_dv, 1e-5);
 }
 
@@ -136,10 +141,10 @@ std::vector<Vec3> helix_path(int n) {
   std::vector<Vec3> path;
   const double R = 0.06, r = 0.012;
   for (int i = 0; i < n; ++i) {
-    const double s = 1e-3 + 0.2e-3 * i;       // arc length along the centreline [m]
-    const double phi = 2.0 * s / r;           // winding angle (0.4 mm per step along the wall)
+    const double s = 1e-3 + 0.2e-3 * i; // arc length along the centreline [m]
+    const double phi = 2.0 * s / r;     // winding angle (0.4 mm per step along the wall)
     const double leg = 0.04;
-    const double u = r * std::cos(phi), v = r * std::sin(phi);  // u along z, v radial
+    const double u = r * std::cos(phi), v = r * std::sin(phi); // u along z, v radial
     if (s < leg) {
       path.push_back({R + v, -leg + s, u});
     } else {
@@ -162,7 +167,8 @@ TEST_F(Bend90, HintedWalkAgreesWithColdSearch) {
     if (hint == cold_hint) ++identical_tets;
     for (int k = 0; k < 3; ++k) {
       EXPECT_NEAR(hinted.U[k], cold.U[k], 1e-12 * std::fabs(cold.U[k]) + 1e-12);
-      EXPECT_NEAR(hinted.vorticity[k], cold.vorticity[k], 1e-12 * std::fabs(cold.vorticity[k]) + 1e-12);
+      EXPECT_NEAR(hinted.vorticity[k], cold.vorticity[k],
+                  1e-12 * std::fabs(cold.vorticity[k]) + 1e-12);
     }
     EXPECT_NEAR(hinted.k, cold.k, 1e-12 * std::fabs(cold.k));
   }
@@ -174,14 +180,14 @@ TEST_F(Bend90, PointsOutsideTheGasAreOutsideWithZeroStateAndKeepTheHint) {
   // Pipe radius 0.02 m, bend radius 0.06 m about z, inlet plane y = -0.04, outlet plane x = 0.
   const double c45 = std::cos(M_PI / 4);
   const std::vector<Vec3> outside = {
-      {0.06 + 0.0205, -0.02, 0.0},          // beyond the wall of the inlet leg
-      {0.06, -0.02, 0.0205},                // beyond the wall, +z side
-      {(0.06 - 0.0205) * c45, (0.06 - 0.0205) * c45, 0.0},  // inside of the bend, past the wall
-      {(0.06 + 0.0205) * c45, (0.06 + 0.0205) * c45, 0.0},  // outside of the bend, past the wall
-      {0.06, -0.0401, 0.0},                 // beyond the inlet
-      {-0.0001, 0.06, 0.0},                 // beyond the outlet
-      {1.0, 1.0, 1.0},                      // far outside the bounding box
-      {0.0, 0.0, 0.0},                      // bend centre: in the box, not in the pipe
+      {0.06 + 0.0205, -0.02, 0.0},                         // beyond the wall of the inlet leg
+      {0.06, -0.02, 0.0205},                               // beyond the wall, +z side
+      {(0.06 - 0.0205) * c45, (0.06 - 0.0205) * c45, 0.0}, // inside of the bend, past the wall
+      {(0.06 + 0.0205) * c45, (0.06 + 0.0205) * c45, 0.0}, // outside of the bend, past the wall
+      {0.06, -0.0401, 0.0},                                // beyond the inlet
+      {-0.0001, 0.06, 0.0},                                // beyond the outlet
+      {1.0, 1.0, 1.0},                                     // far outside the bounding box
+      {0.0, 0.0, 0.0}, // bend centre: in the box, not in the pipe
   };
   // Start each from a valid hint near the wall, so the walk leaves through the boundary.
   Hint start = kNoHint;
@@ -203,7 +209,8 @@ TEST_F(Bend90, PointsOutsideTheGasAreOutsideWithZeroStateAndKeepTheHint) {
     EXPECT_EQ(cold, kNoHint);
   }
   // Just inside the same walls is inside.
-  for (const Vec3& x : std::vector<Vec3>{{0.06 + 0.0195, -0.02, 0.0}, {0.06, -0.0399, 0.0}, {0.0001, 0.06, 0.0}}) {
+  for (const Vec3& x :
+       std::vector<Vec3>{{0.06 + 0.0195, -0.02, 0.0}, {0.06, -0.0399, 0.0}, {0.0001, 0.06, 0.0}}) {
     Hint h = kNoHint;
     EXPECT_EQ(field_->sample(x, h, s), Location::Inside);
   }
@@ -245,7 +252,7 @@ TEST_F(Bend90, ConcurrentSamplingMatchesSerial) {
     Vec3 x = starts[p];
     for (int s = 0; s < kSteps; ++s) {
       path.push_back(x);
-      x[0] += 2e-5 * std::sin(0.1 * s + p);  // 20 um steps, wandering
+      x[0] += 2e-5 * std::sin(0.1 * s + p); // 20 um steps, wandering
       x[1] += 2e-5 * std::cos(0.07 * s + p);
       x[2] += 1e-5 * std::sin(0.05 * s);
     }
@@ -254,7 +261,8 @@ TEST_F(Bend90, ConcurrentSamplingMatchesSerial) {
   auto run = [&](int first, int stride, std::vector<std::vector<GasSample>>& out) {
     for (int p = first; p < kPaths; p += stride) {
       Hint h = kNoHint;
-      for (int s = 0; s < kSteps; ++s) field_->sample(paths[p][s], h, out[p][s]);
+      for (int s = 0; s < kSteps; ++s)
+        field_->sample(paths[p][s], h, out[p][s]);
     }
   };
   std::vector<std::vector<GasSample>> serial(kPaths, std::vector<GasSample>(kSteps));
@@ -284,5 +292,5 @@ TEST_F(Bend90, GasPropertiesAndBounds) {
   EXPECT_NE(field_->source().find("bend90_linear.h5"), std::string::npos);
 }
 
-}  // namespace
-}  // namespace erodem::field
+} // namespace
+} // namespace erodem::field

@@ -22,13 +22,15 @@ TEST(Vorticity, CurlOfLinearFieldOnTheBendMesh) {
   const double scale = std::hypot(curl[0], curl[1], curl[2]);
   double worst_cell = 0, worst_point = 0;
   for (std::int64_t c = 0; c < d.mesh.n_cells(); ++c)
-    for (int k = 0; k < 3; ++k) worst_cell = std::max(worst_cell, std::fabs(w.cell[3 * c + k] - curl[k]));
+    for (int k = 0; k < 3; ++k)
+      worst_cell = std::max(worst_cell, std::fabs(w.cell[3 * c + k] - curl[k]));
   for (std::int64_t p = 0; p < d.mesh.n_points(); ++p)
-    for (int k = 0; k < 3; ++k) worst_point = std::max(worst_point, std::fabs(w.point[3 * p + k] - curl[k]));
+    for (int k = 0; k < 3; ++k)
+      worst_point = std::max(worst_point, std::fabs(w.point[3 * p + k] - curl[k]));
   EXPECT_LT(worst_cell / scale, 1e-9);
-  EXPECT_LT(worst_point / scale, 1e-9);  // a constant field averages to itself
+  EXPECT_LT(worst_point / scale, 1e-9); // a constant field averages to itself
   EXPECT_EQ(w.units, "1/s");
 }
 
-}  // namespace
-}  // namespace erodem::field
+} // namespace
+} // namespace erodem::field
