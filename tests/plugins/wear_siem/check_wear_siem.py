@@ -10,7 +10,8 @@ spring-dashpot + Coulomb law integrated on its own at a 10x finer step), analyti
 
   oblique    E_shear of one oblique impact (sticking and gross-sliding cases) vs the reference, 1 %;
              W = E_shear/(k p) in the CSV and thermo; impacts = 1; unchanged when compute
-             wall/gran/local re-evaluates the contacts; within 2 % at a 20x coarser step.
+             wall/gran/local re-evaluates the contacts or the mesh has LIGGGHTS' stress module;
+             within 2 % at a 20x coarser step.
   normal     head-on impact: E_shear < 1e-12 J; rebound ratio = analytic e(gamma_n) within 1 %.
   conditions eq. 28's conditions: rolling without slip gives E_shear ~ 0 while sliding under
              gravity gives the analytic Coulomb work; a spinning sphere hitting head-on slips, but
@@ -262,6 +263,16 @@ def check_oblique(args):
         _, (_, _, rows_cwl), _ = run_case(args, [sphere_at(0, vx, vz)], steps, extra=local)
         check(rows_cwl[0]["E_shear_J"] == e_fix and rows_cwl[0]["impacts"] == 1,
               f"{label}: same E_shear and impacts with compute wall/gran/local every 50 steps")
+        # With LIGGGHTS' stress module on the same mesh (it negates the force in place): ours
+        # runs before it and still sees the force on the particle.
+        workdir = new_workdir("wear_siem_stress_")
+        write_data(os.path.join(workdir, "data.lmp"), [sphere_at(0, vx, vz)])
+        script = (setup_lines().replace("fix wall all mesh/surface file",
+                                        "fix wall all mesh/surface/stress file")
+                  + WEAR_FIX.format(every=steps) + TAIL.format(thermo=100, steps=steps))
+        run_erodem(args, workdir, script)
+        rows_s = read_csv(os.path.join(workdir, "wear_%d.csv" % steps))[2]
+        check(rows_s[0]["E_shear_J"] == e_fix, f"{label}: same E_shear with mesh/surface/stress")
         # A production-like step (70 per contact): the per-step force is the mean of two steps'
         # (trapezoidal rule), so E_shear stays close (F(n+1) alone gave +7 % at 45 degrees).
         coarse = 20.0 * DT
