@@ -97,7 +97,7 @@ def build_parser():
                        description="Run the stages in order, skipping those whose outputs are "
                                    "newer than their inputs. Stages: " + stage_help)
     s.add_argument("dir", metavar="DIR", help="case directory (holds case.toml)")
-    s.add_argument("--np", type=int, default=1, metavar="N", help="MPI ranks for cfd (default 1)")
+    s.add_argument("--np", type=int, default=1, metavar="N", help="MPI ranks for cfd and dem (default 1)")
     s.add_argument("--until", metavar="STAGE", choices=[st.name for st in STAGES],
                    help="stop after this stage (" + ", ".join(st.name for st in STAGES) + ")")
     s.add_argument("--force", action="store_true", help="rerun stages even if up to date")

@@ -86,6 +86,9 @@ PARAMS = [
     _param("cfd.report_every", "int", 50, "iterations", ">= 1", lambda v: v >= 1,
            "print residuals every this many iterations"),
 ]
+# [particles] and [dem]: the dem stage's keys (dem_params.py)
+from .dem_params import DEM_PARAMS  # noqa: E402
+PARAMS += [_param(*p) for p in DEM_PARAMS]
 PARAM_BY_KEY = {p.key: p for p in PARAMS}
 
 

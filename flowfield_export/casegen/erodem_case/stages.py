@@ -45,6 +45,11 @@ STAGES = [
           "simpleFoam (RNG k-epsilon) to the residual target; vorticity"),
     Stage("export", ["case.toml", summary_path("cfd")], ["field.h5", summary_path("export")],
           "stage_export", "foam2h5: the solved case -> field.h5"),
+    Stage("dem", ["case.toml", summary_path("export")],
+          ["dem/in.dem", "dem/mass_balance.json", summary_path("dem")], "stage_dem",
+          "erodem: particles fed through the inlet, wear on the wall, mass balance"),
+    Stage("post", ["case.toml", summary_path("dem")], ["post/summary.json", summary_path("post")],
+          "stage_post", "erodem-post: extrados wear vs bend angle, wall map, peaks, totals"),
 ]
 STAGE_NAMES = [s.name for s in STAGES]
 

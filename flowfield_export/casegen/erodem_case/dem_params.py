@@ -1,0 +1,64 @@
+"""Parameters of the dem stage: [particles] and [dem] of case.toml (docs/erodem_case.md).
+
+Plain tuples (key, kind, default, units, allowed, check, help) so that params.py can append them
+to its table without an import cycle. Defaults are the paper's Table 1 (MODEL.md) except where the
+paper is silent (friction, flow pressure, time step, skin) or where the default is a short run
+(fill_time, wear_time: the paper uses 1 s + 10 s, which takes days on 2 cores).
+"""
+
+
+def _pos(v):
+    return v > 0
+
+
+def _nonneg(v):
+    return v >= 0
+
+
+def _prime_seed(v):
+    """LIGGGHTS' insertion wants a prime seed above 10000."""
+    return v > 10000 and all(v % q for q in range(2, int(v ** 0.5) + 1))
+
+
+DEM_PARAMS = [
+    # particles (paper Table 1)
+    ("particles.density", "float", 2650.0, "kg/m^3", "> 0", _pos, "particle (sand) density"),
+    ("particles.diameter", "float", 150e-6, "m", "1e-6 < d < D/4", lambda v: 1e-6 < v < 0.01,
+     "particle diameter (paper: 60, 100, 150, 200, 250 um)"),
+    ("particles.mass_flow", "float", 0.000208, "kg/s", "> 0", _pos,
+     "particle mass flow through the inlet"),
+    ("particles.velocity", "float", 2.5, "m/s", "> 0", _pos,
+     "mean initial velocity along the inlet normal (into the pipe)"),
+    ("particles.velocity_fluctuation", "float", 1.6, "m/s", "0 <= f < velocity",
+     _nonneg, "half-width of the uniform fluctuation added to each velocity component"),
+    # dem: contact (paper eqs. 6-9, Table 1) and run control
+    ("dem.kn", "float", 2100.0, "N/m", "> 0", _pos, "normal contact stiffness k_n"),
+    ("dem.kt", "float", 600.0, "N/m", "> 0", _pos, "tangential contact stiffness k_t"),
+    ("dem.restitution", "float", 0.8, "-", "0 < e <= 1", lambda v: 0 < v <= 1,
+     "normal restitution coefficient (particle-wall and particle-particle)"),
+    ("dem.friction", "float", 0.3, "-", "0 <= mu <= 2", lambda v: 0 <= v <= 2,
+     "Coulomb friction coefficient f_s (paper: not given)"),
+    ("dem.fill_time", "float", 0.045, "s", "> 0", _pos,
+     "feeding time before wear is accumulated (paper: 1 s)"),
+    ("dem.wear_time", "float", 0.02, "s", "> 0", _pos,
+     "wear accumulation window after fill_time (paper: 10 s)"),
+    ("dem.steps_per_contact", "int", 50, "-", "10 <= n <= 1000", lambda v: 10 <= v <= 1000,
+     "time step = particle-wall contact time / n"),
+    ("dem.skin", "float", 0.002, "m", "> 0", _pos,
+     "neighbour-list skin (performance only; DESIGN.md: 2 mm fastest)"),
+    ("dem.flow_pressure", "float", 1.0e9, "Pa", "> 0", _pos,
+     "wall plastic flow pressure p of SIEM, eq. 27 (paper: not given; Al 6061-T6 ~ 1 GPa)"),
+    ("dem.wall_density", "float", 2700.0, "kg/m^3", "> 0", _pos, "wall (aluminium) density"),
+    ("dem.output_interval", "float", 0.005, "s", "> 0", _pos,
+     "simulated time between wear CSV / wall VTK dumps"),
+    ("dem.particle_dump_interval", "float", 0.0, "s", ">= 0 (0: none)", _nonneg,
+     "simulated time between particle dumps (dump custom), 0 for none"),
+    ("dem.restart_interval", "float", 0.01, "s", "> 0", _pos,
+     "simulated time between restart files (not resumed: docs/dem_stage.md)"),
+    ("dem.thermo_interval", "float", 0.001, "s", "> 0", _pos,
+     "simulated time between progress lines"),
+    ("dem.gas", "int", 1, "-", "0 or 1", lambda v: v in (0, 1),
+     "1: gas forces from field.h5 (fix cfd/frozen); 0: no gas (tests)"),
+    ("dem.seed", "int", 15485863, "-", "prime > 10000", _prime_seed,
+     "random seed of the insertion"),
+]

@@ -1,0 +1,224 @@
+"""The LIGGGHTS input of the dem stage (DIR/dem/in.dem): text generated from case.toml.
+
+Contact law: linear spring-dashpot (MODEL.md eqs. 6-9), LIGGGHTS `hooke/stiffness` with the
+paper's k_n, k_t; the normal damping from the restitution coefficient (Ting & Corkum 1992, as
+coupling/physics/contact.h), given per unit mass because hooke/stiffness multiplies gamman by the
+pair's effective mass: m for particle-wall, m/2 for two equal particles. The contact time and the
+time step are those of contact.h: t_c = pi / sqrt(k/m - (eta/2m)^2), dt = t_c / steps_per_contact.
+docs/dem_stage.md explains the calibration (a sphere on a facet of the generated wall feels k_n,
+e as given: no wall factor) and the mass balance.
+"""
+import math
+import re
+
+PARTICLE_TYPE = 1   # atom type of the particles
+WALL_TYPE = 2       # atom type of the wall meshes (material pair 1-2)
+
+
+# --- contact physics: Python twin of coupling/physics/contact.h ------------------------------
+
+def sphere_mass(density, diameter):
+    return density * math.pi / 6.0 * diameter ** 3
+
+
+def damping_from_restitution(e, k, m_eff):
+    """Ting & Corkum (1992): eta = -2 ln(e) sqrt(m k / (ln^2 e + pi^2)) [kg/s]."""
+    ln_e = math.log(e)
+    return -2.0 * ln_e * math.sqrt(m_eff * k / (ln_e ** 2 + math.pi ** 2))
+
+
+def contact_time(k, m_eff, eta=0.0):
+    """Damped oscillator: t_c = pi / sqrt(k/m - (eta/2m)^2)."""
+    return math.pi / math.sqrt(k / m_eff - (eta / (2.0 * m_eff)) ** 2)
+
+
+def contact_settings(v):
+    """Contact coefficients and time step for the case values v (flat dotted dict)."""
+    m = sphere_mass(v["particles.density"], v["particles.diameter"])
+    kn, e = v["dem.kn"], v["dem.restitution"]
+    eta_wall = damping_from_restitution(e, kn, m)          # particle-wall: m_eff = m
+    eta_pair = damping_from_restitution(e, kn, 0.5 * m)    # two equal particles: m_eff = m/2
+    tc = contact_time(kn, m, eta_wall)
+    return {"mass": m, "eta_wall": eta_wall, "eta_pair": eta_pair,
+            "gamman_wall": eta_wall / m, "gamman_pair": eta_pair / (0.5 * m),
+            "contact_time": tc, "dt": tc / v["dem.steps_per_contact"]}
+
+
+# --- geometry helpers ---------------------------------------------------------------------
+
+_VERTEX = re.compile(r"vertex\s+(\S+)\s+(\S+)\s+(\S+)")
+
+
+def stl_bounds(paths):
+    lo, hi = [math.inf] * 3, [-math.inf] * 3
+    for p in paths:
+        with open(p, encoding="utf-8") as f:
+            for m in _VERTEX.finditer(f.read()):
+                for i in range(3):
+                    c = float(m.group(i + 1))
+                    lo[i], hi[i] = min(lo[i], c), max(hi[i], c)
+    return lo, hi
+
+
+def steps_of(interval, dt):
+    return max(1, int(round(interval / dt)))
+
+
+def run_steps(v, dt):
+    """Step counts of the run. The wear files are written every out_every steps from step 0, so
+    the fill and the window are made whole multiples of it: the first file after the fill then
+    has an empty window (skipped by erodem-post) and the last falls on the end of the run.
+    The fill and the window thus differ from fill_time and wear_time by less than half an
+    output interval each (nothing when they are multiples of output_interval)."""
+    wear = steps_of(v["dem.wear_time"], dt)
+    every = steps_of(v["dem.output_interval"], dt)
+    parts = max(1, int(round(wear / every)))
+    every = max(1, wear // parts)
+    fill = max(1, int(round(steps_of(v["dem.fill_time"], dt) / every))) * every
+    return {"fill_steps": fill, "total_steps": fill + parts * every, "out_every": every}
+
+
+def insertion_extrusion(v):
+    """Length [m] of the volume extruded from the inlet face for fix insert/stream. LIGGGHTS
+    inserts one batch each time the mean velocity has carried the previous one through it
+    (every extrude / v0 s). At least 3 diameters and 1e-4 s of flow, and long enough for 2
+    particles per batch: batches of less than one particle lose mass (measured: 17 % too
+    little feed at 0.12 particles per batch)."""
+    m = sphere_mass(v["particles.density"], v["particles.diameter"])
+    period = max(1e-4, 2.0 * m / v["particles.mass_flow"])
+    return max(3.0 * v["particles.diameter"], v["particles.velocity"] * period)
+
+
+def _g(x):
+    return repr(float(x))
+
+
+# --- the script ---------------------------------------------------------------------------
+
+def build(v, bend, bounds):
+    """in.dem text. bend: geometry/bend.json dict; bounds: (lo, hi) of the STLs [m]."""
+    c = contact_settings(v)
+    dt = c["dt"]
+    d = v["particles.diameter"]
+    v0, fl = v["particles.velocity"], v["particles.velocity_fluctuation"]
+    n_in = [-x for x in bend["inlet_normal"]]             # into the pipe
+    n_out = bend["outlet_normal"]                          # out of the pipe
+    s = run_steps(v, dt)
+    fill_steps, total_steps, out_every = s["fill_steps"], s["total_steps"], s["out_every"]
+    t_fill, t_wear = fill_steps * dt, (total_steps - fill_steps) * dt
+    thermo_every = steps_of(v["dem.thermo_interval"], dt)
+    restart_every = steps_of(v["dem.restart_interval"], dt)
+    extrude = insertion_extrusion(v)
+    mass_total = v["particles.mass_flow"] * (t_fill + t_wear)
+    pad = v["dem.skin"] + extrude + 0.005
+    lo = [x - pad for x in bounds[0]]
+    hi = [x + pad for x in bounds[1]]
+    g = v["geometry.gravity"]
+    g_mag = math.sqrt(sum(x * x for x in g))
+    g_dir = [x / g_mag for x in g] if g_mag > 0 else [0.0, 0.0, -1.0]
+    fl_vec = [fl, fl, fl]
+
+    L = []
+    add = L.append
+    add("# erodem dem stage: particles through the frozen gas field of this case (generated by")
+    add("# erodem-case from ../case.toml; edit the case and rerun the stage rather than this file).")
+    add("# Run from DIR/dem: erodem -in in.dem   or   mpirun -np N erodem -in in.dem")
+    add("# Units SI. Contact: linear spring-dashpot (MODEL.md eqs. 6-9), docs/dem_stage.md.")
+    add("")
+    add("# ---- particle and contact figures (printed at start) ----")
+    add(f"variable dt          equal {_g(dt)}   # s, time step = t_c / {v['dem.steps_per_contact']}")
+    add(f"variable t_contact   equal {_g(c['contact_time'])}   # s, particle-wall contact time of k_n, e")
+    add(f"variable m_particle  equal {_g(c['mass'])}   # kg, one {d * 1e6:g} um sphere")
+    add(f"variable t_fill      equal {_g(t_fill)}   # s, feeding before the wear window")
+    add(f"variable t_end       equal {_g(t_fill + t_wear)}   # s, end of the run")
+    add(f"variable steps_total equal {total_steps}")
+    add('print "erodem dem: time step ${dt} s = contact time ${t_contact} s / '
+        f'{v["dem.steps_per_contact"]}; {total_steps} steps to t = ${{t_end}} s"')
+    add("")
+    add("atom_style granular")
+    add("atom_modify map array sort 0 0   # no spatial sort: its bins span the whole box")
+    add("boundary f f f")
+    add("newton off")
+    add("communicate single vel yes")
+    add("units si")
+    add("")
+    add("# ---- box: the STL walls padded by skin + insertion extrusion + 5 mm [m] ----")
+    add(f"region box block {' '.join(f'{lo[i]:.6g} {hi[i]:.6g}' for i in range(3))} units box")
+    add(f"create_box 2 box   # type {PARTICLE_TYPE}: particles, type {WALL_TYPE}: walls")
+    add(f"neighbor {_g(v['dem.skin'])} bin   # skin [m]: a performance setting (DESIGN.md)")
+    # bins of D/4: skin-sized bins over a 1 m box cost more to clear than the particles need
+    add(f"neigh_modify delay 0 binsize {_g(0.25 * bend['diameter'])}")
+    add("")
+    add("# ---- contact: BEGIN (materials; type pairs 1-1 particle-particle, 1-2 particle-wall) ----")
+    kn, kt, mu = v["dem.kn"], v["dem.kt"], v["dem.friction"]
+    add(f"# k_n = {kn:g} N/m, k_t = {kt:g} N/m, e = {v['dem.restitution']:g}, friction {mu:g}")
+    add(f"# gamman [1/s] = eta / m_eff: wall eta = {c['eta_wall']:.6g} kg/s (m_eff = m), "
+        f"pair eta = {c['eta_pair']:.6g} kg/s (m_eff = m/2)")
+    add(f"fix m1 all property/global kn peratomtypepair 2 {_g(kn)} {_g(kn)} {_g(kn)} {_g(kn)}")
+    add(f"fix m2 all property/global kt peratomtypepair 2 {_g(kt)} {_g(kt)} {_g(kt)} {_g(kt)}")
+    gp, gw = c["gamman_pair"], c["gamman_wall"]
+    add(f"fix m3 all property/global gamman peratomtypepair 2 {_g(gp)} {_g(gw)} {_g(gw)} {_g(gw)}")
+    add("fix m4 all property/global gammat peratomtypepair 2 0.0 0.0 0.0 0.0   # no tangential dashpot")
+    add(f"fix m5 all property/global coefficientFriction peratomtypepair 2 {_g(mu)} {_g(mu)} {_g(mu)} {_g(mu)}")
+    add("pair_style gran model hooke/stiffness tangential history")
+    add("pair_coeff * *")
+    add("timestep ${dt}")
+    add(f"fix wall all mesh/surface file ../geometry/wall.stl type {WALL_TYPE}")
+    add("fix walls all wall/gran model hooke/stiffness tangential history mesh n_meshes 1 meshes wall")
+    add("# ---- contact: END ----")
+    add("")
+    add("# ---- forces and integration ----")
+    add(f"fix grav all gravity {_g(g_mag)} vector {' '.join(_g(x) for x in g_dir)}   # m/s^2, case gravity")
+    if v["dem.gas"]:
+        add("fix gas all cfd/frozen file ../field.h5   # drag, lift, Magnus, buoyancy, torque (eqs. 11-26)")
+    add("fix integr all nve/sphere")
+    add("")
+    add("# ---- wear on the wall from t_fill on (SIEM, eqs. 27-28) ----")
+    add(f"fix wear all wear/siem mesh wall flow_pressure {_g(v['dem.flow_pressure'])} k 4.0 "
+        f"start {_g(t_fill)} wall_density {_g(v['dem.wall_density'])} &")
+    add(f"    file wear_*.csv every {out_every}")
+    add("")
+    add("# ---- insertion over the inlet face, removal at the outlet face ----")
+    add(f"fix inface all mesh/surface/planar file ../geometry/inlet.stl type {WALL_TYPE}")
+    add(f"fix outface all mesh/surface file ../geometry/outlet.stl type {WALL_TYPE}")
+    add(f"fix pts all particletemplate/sphere 32452843 atom_type {PARTICLE_TYPE} "
+        f"density constant {_g(v['particles.density'])} radius constant {_g(0.5 * d)}")
+    add("fix pdd all particledistribution/discrete 49979687 1 pts 1.0")
+    add(f"# velocity {v0:g} m/s along the inlet normal + uniform fluctuation in [-{fl:g}, {fl:g}] m/s per component")
+    add(f"fix ins all insert/stream seed {v['dem.seed']} distributiontemplate pdd "
+        f"mass {_g(mass_total)} massrate {_g(v['particles.mass_flow'])} &")
+    add("    overlapcheck yes all_in yes &")
+    add(f"    vel uniform {' '.join(_g(v0 * x) for x in n_in)} {' '.join(_g(x) for x in fl_vec)} &")
+    add(f"    insertion_face inface extrude_length {_g(extrude)}")
+    add(f"fix out all massflow/mesh mesh outface vec_side {' '.join(_g(x) for x in n_out)} "
+        "count once delete_atoms yes")
+    add("")
+    add("# ---- progress: simulated time, particles in flight, mass in / out, time left ----")
+    add("variable t        equal time")
+    add("variable inflight equal atoms")
+    add("variable n_in     equal f_ins[1]")
+    add("variable m_in     equal f_ins[2]")
+    add("variable n_out    equal f_out[6]")
+    add("variable m_out    equal f_out[5]")
+    add("variable n_lost   equal v_n_in-v_inflight-v_n_out")
+    add("variable E_shear  equal f_wear[1]")
+    thermo = "step v_t v_inflight v_m_in v_m_out v_n_lost v_E_shear cpu cpuremain"
+    add(f"thermo_style custom {thermo}")
+    add(f"thermo {thermo_every}")
+    add("thermo_modify lost ignore norm no   # particles leaving the box are counted as lost")
+    add("")
+    add("# ---- output: wall VTK with wear fields, restart files, optional particle dump ----")
+    add(f"dump dmesh all mesh/gran/VTK {out_every} wall_*.vtk siem_energy siem_volume "
+        "siem_impacts siem_rate siem_mass_rate wall")
+    if v["dem.particle_dump_interval"] > 0:
+        add(f"dump dpart all custom {steps_of(v['dem.particle_dump_interval'], dt)} "
+            "particles_*.txt id x y z vx vy vz radius")
+    add(f"restart {restart_every} restart/dem_*.restart   # for a manual continuation (docs/dem_stage.md)")
+    add("")
+    add(f"run {total_steps} upto")
+    add("")
+    add("# ---- mass balance: inserted = in flight + out through the outlet + lost ----")
+    add('print "MASS_BALANCE inserted_n ${n_in} inserted_kg ${m_in} inflight_n ${inflight} '
+        'out_n ${n_out} out_kg ${m_out} lost_n ${n_lost} time_s ${t}"')
+    add("write_restart restart/dem_final.restart")
+    return "\n".join(L) + "\n"

@@ -1,0 +1,142 @@
+"""dem stage: particles through the frozen gas field with erodem (LIGGGHTS + plugin styles).
+
+Writes DIR/dem/in.dem (dem_script.build), runs `mpirun -np N erodem -in in.dem` in DIR/dem (one
+rank: plain `erodem`), shows the progress lines, and ends with the mass balance
+inserted = in flight + out through the outlet + lost, printed and written to dem/mass_balance.json.
+Restart files go to dem/restart/ every dem.restart_interval. The stage does NOT resume from them
+automatically: LIGGGHTS 3.8's read_restart restores the step but restarts the simulated time at
+0 (measured: a resumed run ended at t = 0.01 s instead of 0.05 s), and fix wear/siem's window,
+the thermo time and the feed are all in simulated time. A rerun starts over. docs/dem_stage.md.
+"""
+import glob
+import json
+import os
+import re
+import shutil
+
+from . import dem_script
+from .foam_run import run_tool
+from .params import CaseError
+from .stage_export import bin_dir
+
+RESTART_DIR = "restart"
+FRESH = "in.dem"
+
+
+def check_values(v):
+    """Cross-parameter checks the per-key ranges cannot express; CaseError names the keys."""
+    d, D = v["particles.diameter"], v["geometry.diameter"]
+    if d >= 0.25 * D:
+        raise CaseError(f"particles.diameter = {d!r}: must be below geometry.diameter / 4 "
+                        f"= {0.25 * D!r} m")
+    if v["particles.velocity_fluctuation"] >= v["particles.velocity"]:
+        raise CaseError(f"particles.velocity_fluctuation = {v['particles.velocity_fluctuation']!r}"
+                        f": must be below particles.velocity = {v['particles.velocity']!r} m/s "
+                        "(no particle may start backwards out of the inlet)")
+    dt = dem_script.contact_settings(v)["dt"]
+    for key in ("dem.output_interval", "dem.restart_interval", "dem.thermo_interval"):
+        if v[key] < dt:
+            raise CaseError(f"{key} = {v[key]!r}: shorter than the time step {dt:.4g} s")
+    if v["dem.skin"] < v["particles.diameter"]:
+        raise CaseError(f"dem.skin = {v['dem.skin']!r}: must be at least particles.diameter "
+                        f"= {v['particles.diameter']!r} m")
+
+
+_THERMO = re.compile(r"^\s*(\d+)\s+(\S+)\s+(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$")
+
+
+def progress_printer(printer, t_end):
+    seen = set()   # each distinct warning once (insertion warns at every empty batch)
+
+    def on_line(line):
+        m = _THERMO.match(line)
+        if m:
+            t, n, m_out, lost, cpu, left = (float(m.group(i)) for i in (2, 3, 5, 6, 8, 9))
+            printer(f"  t = {t:.4f} / {t_end:.4g} s, {int(n)} in flight, out {m_out:.3e} kg, "
+                    f"lost {int(lost)}, {cpu:.0f} s so far, ~{left:.0f} s left")
+        elif line.startswith(("erodem dem:", "ERROR", "MASS_BALANCE", "WARNING")):
+            if line not in seen:
+                seen.add(line)
+                printer("  " + line.rstrip())
+    return on_line
+
+
+def parse_mass_balance(log_path):
+    text = open(log_path, encoding="utf-8", errors="replace").read()
+    lines = [l for l in text.splitlines() if l.startswith("MASS_BALANCE ")]
+    if not lines:
+        raise CaseError(f"erodem printed no MASS_BALANCE line; see {log_path}")
+    f = lines[-1].split()[1:]
+    raw = {f[i]: float(f[i + 1]) for i in range(0, len(f) - 1, 2)}
+    return raw
+
+
+def run(case_dir, v, options, printer):
+    check_values(v)
+    exe = os.path.join(bin_dir(), "erodem")
+    if not os.access(exe, os.X_OK):
+        raise CaseError(f"erodem not found in {bin_dir()}; build erodem first (cmake --build build)")
+    geo = os.path.join(case_dir, "geometry")
+    stls = [os.path.join(geo, f"{s}.stl") for s in ("wall", "inlet", "outlet")]
+    for p in stls + [os.path.join(geo, "bend.json")]:
+        if not os.path.isfile(p):
+            raise CaseError(f"{p} missing: run the mesh stage first")
+    if v["dem.gas"] and not os.path.isfile(os.path.join(case_dir, "field.h5")):
+        raise CaseError(f"{case_dir}/field.h5 missing: run the export stage first (or dem.gas = 0)")
+    with open(os.path.join(geo, "bend.json"), encoding="utf-8") as f:
+        bend = json.load(f)
+    bounds = dem_script.stl_bounds(stls)
+    dem_dir = os.path.join(case_dir, "dem")
+    os.makedirs(os.path.join(dem_dir, RESTART_DIR), exist_ok=True)
+
+    c = dem_script.contact_settings(v)
+    script = dem_script.build(v, bend, bounds)
+    fresh = os.path.join(dem_dir, FRESH)
+    # a new run: results and restarts of an earlier one would mix with this one's
+    shutil.rmtree(os.path.join(dem_dir, RESTART_DIR), ignore_errors=True)
+    os.makedirs(os.path.join(dem_dir, RESTART_DIR))
+    for p in glob.glob(os.path.join(dem_dir, "wear_*.csv")) + \
+            glob.glob(os.path.join(dem_dir, "wall_*.vtk")) + \
+            glob.glob(os.path.join(dem_dir, "particles_*.txt")):
+        os.remove(p)
+    with open(fresh, "w", encoding="utf-8") as f:
+        f.write(script)
+    steps = dem_script.run_steps(v, c["dt"])
+    total = steps["total_steps"]
+    t_end = total * c["dt"]
+    printer(f"  time step {c['dt']:.4g} s = particle-wall contact time {c['contact_time']:.4g} s"
+            f" / {v['dem.steps_per_contact']}; {total} steps to t = {t_end:.6g} s, wear from "
+            f"t = {steps['fill_steps'] * c['dt']:.6g} s")
+    inp = FRESH
+    np_ = int(options.get("np", 1))
+    cmd = ([exe] if np_ == 1 else ["mpirun", "-np", str(np_), exe]) + \
+        ["-in", inp, "-log", "log.dem", "-echo", "none"]
+    run_tool(cmd, dem_dir, os.path.join(case_dir, "logs", "erodem.log"),
+             on_line=progress_printer(printer, t_end))
+
+    raw = parse_mass_balance(os.path.join(dem_dir, "log.dem"))
+    m = c["mass"]
+    n_in, n_fl, n_out = (int(round(raw[k])) for k in ("inserted_n", "inflight_n", "out_n"))
+    n_lost = n_in - n_fl - n_out
+    balance = {
+        "units": {"mass": "kg", "time": "s"},
+        "time_s": raw["time_s"],
+        "particle_mass_kg": m,
+        "inserted": {"particles": n_in, "mass_kg": raw["inserted_kg"]},
+        "in_flight": {"particles": n_fl, "mass_kg": n_fl * m},
+        "out_through_outlet": {"particles": n_out, "mass_kg": raw["out_kg"]},
+        "lost": {"particles": n_lost, "mass_kg": n_lost * m,
+                 "meaning": "left the simulation box other than through the outlet "
+                            "(thermo_modify lost ignore); 0 expected"},
+        "balanced": n_lost == 0,
+    }
+    with open(os.path.join(dem_dir, "mass_balance.json"), "w", encoding="utf-8") as f:
+        json.dump(balance, f, indent=2)
+        f.write("\n")
+    printer(f"  mass balance at t = {raw['time_s']:.4g} s: inserted {n_in} ({raw['inserted_kg']:.4e} kg)"
+            f" = in flight {n_fl} + out {n_out} ({raw['out_kg']:.4e} kg) + lost {n_lost}")
+    if n_lost:
+        printer(f"  WARNING: {n_lost} particle(s) lost (left the box elsewhere than the outlet)")
+    return {"stage": "dem", "dt_s": c["dt"], "contact_time_s": c["contact_time"], "steps": total,
+            "ranks": np_,
+            "mass_balance": "dem/mass_balance.json", "lost": n_lost}
