@@ -32,6 +32,7 @@ DENSITY = 2650.0       # kg/m3
 MASS = DENSITY * math.pi / 6.0 * DIAMETER ** 3
 SPEED = 10.0           # m/s normal impact speed
 GAP_STEPS = 20         # the sphere starts this many steps of flight from the wall
+LEG_X = 0.15           # m, impacts at x = -LEG_X in the 0.3 m inlet leg (mesh scale 0.5)
 
 
 def expected_contact_time(m_eff):
@@ -65,7 +66,8 @@ class ContactCalibration(unittest.TestCase):
             raise unittest.SkipTest("ERODEM_BIN with erodem, erodem-case and blockMesh needed")
         cls.tmp = du.new_tmp("dem_cal_")
         cls.case = os.path.join(cls.tmp, "case")
-        for args in (("new", "ubend", cls.case, "--set", "mesh.scale=0.5"),
+        for args in (("new", "ubend", cls.case, "--set", "mesh.scale=0.5", "--set",
+                      "geometry.inlet_length=0.3", "--set", "geometry.outlet_length=0.3"),
                      ("run", cls.case, "--until", "mesh")):
             rc, out = du.case_tool(*args, cwd=cls.tmp)
             if rc != 0:
@@ -86,7 +88,7 @@ class ContactCalibration(unittest.TestCase):
         d = os.path.join(self.case, "dem")
         with open(os.path.join(d, f"{name}.data"), "w") as f:
             f.write(f"calibration\n\n{len(spheres)} atoms\n2 atom types\n"
-                    "-0.9 0.2 xlo xhi\n-0.05 0.3 ylo yhi\n-0.05 0.05 zlo zhi\n\nAtoms\n\n")
+                    "-0.4 0.2 xlo xhi\n-0.05 0.3 ylo yhi\n-0.05 0.05 zlo zhi\n\nAtoms\n\n")
             for i, (p, _) in enumerate(spheres, 1):
                 f.write(f"{i} 1 {DIAMETER!r} {DENSITY!r} {p[0]!r} {p[1]!r} {p[2]!r}\n")
             f.write("\nVelocities\n\n")
@@ -122,9 +124,9 @@ class ContactCalibration(unittest.TestCase):
         return t0, t1, len(i)
 
     def leg_facet(self):
-        """A facet of the inlet leg (x near -0.4 m) and its outward unit normal."""
+        """A facet of the inlet leg (x near -0.15 m) and its outward unit normal."""
         c = self.verts.mean(axis=1)
-        i = int(np.argmin(np.abs(c[:, 0] + 0.4) + np.abs(c[:, 2] + 0.01)))
+        i = int(np.argmin(np.abs(c[:, 0] + LEG_X) + np.abs(c[:, 2] + 0.01)))
         n = self.normals[i] / np.linalg.norm(self.normals[i])
         return c[i], n
 
@@ -147,8 +149,8 @@ class ContactCalibration(unittest.TestCase):
         # two spheres head-on along x on the leg axis, far from the wall
         r = 0.5 * DIAMETER
         gap = GAP_STEPS * 2 * SPEED * self.dt
-        a = np.array([-0.4 - r - 0.5 * gap, 0.0, 0.0])
-        b = np.array([-0.4 + r + 0.5 * gap, 0.0, 0.0])
+        a = np.array([-LEG_X - r - 0.5 * gap, 0.0, 0.0])
+        b = np.array([-LEG_X + r + 0.5 * gap, 0.0, 0.0])
         tc = expected_contact_time(0.5 * MASS)
         steps = 2 * GAP_STEPS + 3 * int(tc / self.dt)
         t, x, v = self.run_spheres("pair", [(a, (SPEED, 0, 0)), (b, (-SPEED, 0, 0))], steps)
@@ -168,7 +170,7 @@ class ContactCalibration(unittest.TestCase):
         R = 0.5 * self.values["geometry.diameter"]
         r = 0.5 * DIAMETER
         n = np.array([0.0, 0.0, -1.0])
-        start = np.array([-0.4, 0.0, -R + r + GAP_STEPS * SPEED * self.dt])
+        start = np.array([-LEG_X, 0.0, -R + r + GAP_STEPS * SPEED * self.dt])
         steps = 2 * GAP_STEPS + 3 * int(expected_contact_time(MASS) / self.dt)
         t, x, v = self.run_spheres("edge", [(start, SPEED * n)], steps)
         dv = np.linalg.norm(np.diff(v[:, 0, :], axis=0), axis=1)
