@@ -73,7 +73,8 @@ def build_parser():
     from .stages import STAGES
     p = argparse.ArgumentParser(prog=PROG, description="Pipe-bend cases for erodem: generate a "
                                 "case from a template, then mesh it, solve the gas flow and "
-                                "export field.h5.")
+                                "export field.h5, run the particles with wall wear and "
+                                "post-process the wear.")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
     s = sub.add_parser("list", help="list the case templates",
                        description="List the case templates (cases/templates/*.toml).")
@@ -93,7 +94,7 @@ def build_parser():
     s.add_argument("--force", action="store_true", help="overwrite an existing case.toml")
     s.set_defaults(func=cmd_new)
     stage_help = "; ".join(f"{st.name}: {st.help}" for st in STAGES)
-    s = sub.add_parser("run", help="run the case's stages (mesh, cfd, export)",
+    s = sub.add_parser("run", help="run the case's stages (mesh, cfd, export, dem, post)",
                        description="Run the stages in order, skipping those whose outputs are "
                                    "newer than their inputs. Stages: " + stage_help)
     s.add_argument("dir", metavar="DIR", help="case directory (holds case.toml)")
