@@ -8,8 +8,13 @@
 // A particle whose centre lies outside the gas mesh sees the no-slip wall state the field library
 // returns there (u_f = 0, curl u_f = 0): it is slowed towards rest, gets no shear lift, and is
 // counted (thermo f_ID[7], per-atom f_ID[13]).
+// `every N`: the forces are evaluated on steps that are multiples of N (and in every run's setup,
+// and on a particle's first step) and held in between: the held values are the per-atom output
+// columns, stored in a fix property/atom so that they migrate with the particle and restart.
 #include "fix_cfd_frozen.h"
 
+#include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -23,7 +28,6 @@
 #include "fix_gravity.h"
 #include "fix_property_atom.h"
 #include "force.h"
-#include "memory.h"
 #include "modify.h"
 #include "physics/buoyancy.h"
 #include "physics/drag.h"
@@ -42,7 +46,7 @@ constexpr const char* kStyle = "fix cfd/frozen";
 struct Keyword {
   const char* name;
   std::vector<std::string> choices;  // allowed words; empty: a value of `kind`
-  const char* kind;                  // "path" or "positive number" when choices is empty
+  const char* kind;                  // "path", "positive number" or "positive integer"
   const char* units;
   const char* default_value;
   const char* help;
@@ -65,6 +69,7 @@ const std::vector<Keyword>& keywords() {
       {"torque", {"rubinow_keller", "off"}, "", "", "rubinow_keller", "fluid torque (eqs. 25-26)"},
       {"rho", {}, "positive number", "kg/m3", "from the file", "gas density"},
       {"mu", {}, "positive number", "Pa s", "from the file", "gas dynamic viscosity"},
+      {"every", {}, "positive integer", "", "1", "steps between evaluations of the gas forces"},
   };
   return table;
 }
@@ -96,6 +101,15 @@ double positive_number(const Keyword& k, const char* text) {
   if (end == text || *end != '\0' || !std::isfinite(value) || value <= 0)
     fail(std::string(k.name) + " '" + text + "' invalid; " + allowed(k));
   return value;
+}
+
+int positive_integer(const Keyword& k, const char* text) {
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(text, &end, 10);
+  if (end == text || *end != '\0' || errno != 0 || value < 1 || value > INT_MAX)
+    fail(std::string(k.name) + " '" + text + "' invalid; " + allowed(k));
+  return static_cast<int>(value);
 }
 
 }  // namespace
@@ -142,6 +156,8 @@ CfdFrozenOptions parse_cfd_frozen_options(int narg, char** arg) {
       o.rho = positive_number(*k, arg[i + 1]);
     } else if (name == "mu") {
       o.mu = positive_number(*k, arg[i + 1]);
+    } else if (name == "every") {
+      o.every = positive_integer(*k, arg[i + 1]);
     }
   }
   if (o.file.empty())
@@ -201,40 +217,50 @@ FixCfdFrozen::FixCfdFrozen(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
   restart_global = 1;
 
   hint_name_ = std::string("cfd_frozen_hint_") + id;
-  grow_arrays(atom->nmax);
-  atom->add_callback(0);
-  for (int i = 0; i < atom->nlocal; ++i)
-    for (int c = 0; c < kColumns; ++c) per_atom_[i][c] = 0.0;
+  state_name_ = std::string("cfd_frozen_state_") + id;
 }
 
-FixCfdFrozen::~FixCfdFrozen() {
-  atom->delete_callback(id, 0);
-  memory->destroy(per_atom_);
-}
+FixCfdFrozen::~FixCfdFrozen() = default;
 
 int FixCfdFrozen::setmask() { return LAMMPS_NS::FixConst::POST_FORCE; }
 
 // The location hint per particle is a LIGGGHTS property/atom: it migrates with the particle, goes
 // into restart files and starts at kNoHint (-1, global search) for inserted particles. A hint is a
-// tetrahedron index stored in a double (exact below 2^53).
+// tetrahedron index stored in a double (exact below 2^53). The per-atom state (output columns =
+// held forces, and the evaluated flag) is a second property/atom, all zero for a new particle.
 void FixCfdFrozen::post_create() {
-  if (modify->find_fix_property(hint_name_.c_str(), "property/atom", "scalar", 0, 0, style, false))
-    return;
-  const std::string no_hint = std::to_string(erodem::field::kNoHint);
-  std::vector<std::string> words = {hint_name_, "all", "property/atom", hint_name_, "scalar",
-                                    "yes", "no", "no", no_hint};
-  std::vector<char*> args;
-  for (auto& w : words) args.push_back(&w[0]);
-  modify->add_fix_property_atom(static_cast<int>(args.size()), args.data(), style);
+  if (!modify->find_fix_property(hint_name_.c_str(), "property/atom", "scalar", 0, 0, style,
+                                 false)) {
+    const std::string no_hint = std::to_string(erodem::field::kNoHint);
+    std::vector<std::string> words = {hint_name_, "all", "property/atom", hint_name_, "scalar",
+                                      "yes", "no", "no", no_hint};
+    std::vector<char*> args;
+    for (auto& w : words) args.push_back(&w[0]);
+    modify->add_fix_property_atom(static_cast<int>(args.size()), args.data(), style);
+  }
+  if (!modify->find_fix_property(state_name_.c_str(), "property/atom", "vector", kStateColumns, 0,
+                                 style, false)) {
+    std::vector<std::string> words = {state_name_, "all", "property/atom", state_name_, "vector",
+                                      "yes", "no", "no"};
+    for (int c = 0; c < kStateColumns; ++c) words.emplace_back("0");
+    std::vector<char*> args;
+    for (auto& w : words) args.push_back(&w[0]);
+    modify->add_fix_property_atom(static_cast<int>(args.size()), args.data(), style);
+  }
 }
 
 void FixCfdFrozen::pre_delete(bool unfixflag) {
-  if (unfixflag && modify->find_fix_id(hint_name_.c_str())) modify->delete_fix(hint_name_.c_str());
+  if (!unfixflag) return;
+  if (modify->find_fix_id(hint_name_.c_str())) modify->delete_fix(hint_name_.c_str());
+  if (modify->find_fix_id(state_name_.c_str())) modify->delete_fix(state_name_.c_str());
 }
 
 void FixCfdFrozen::init() {
   hint_ = static_cast<LAMMPS_NS::FixPropertyAtom*>(
       modify->find_fix_property(hint_name_.c_str(), "property/atom", "scalar", 0, 0, style));
+  state_ = static_cast<LAMMPS_NS::FixPropertyAtom*>(modify->find_fix_property(
+      state_name_.c_str(), "property/atom", "vector", kStateColumns, 0, style));
+  array_atom = state_->array_atom;
   gravity_ = nullptr;
   if (options_.buoyancy) {
     const int n = modify->n_fixes_style_strict("gravity");
@@ -259,7 +285,12 @@ void FixCfdFrozen::log_settings() const {
       std::string(kStyle) + " " + id + ": " + field_->source() + "; " + gas + "; drag " + drag +
       ", lift " + (options_.lift ? "saffman_mei" : "off") + ", magnus " +
       (options_.magnus ? "oesterle_dinh" : "off") + ", buoyancy " + (options_.buoyancy ? "yes" : "no") +
-      ", torque " + (options_.torque ? "rubinow_keller" : "off") + "\n";
+      ", torque " + (options_.torque ? "rubinow_keller" : "off") + ", every " +
+      std::to_string(options_.every) +
+      (options_.every > 1 ? " (forces re-evaluated every " + std::to_string(options_.every) +
+                                " steps, held in between)"
+                          : "") +
+      "\n";
   if (screen) std::fputs(text.c_str(), screen);
   if (logfile) std::fputs(text.c_str(), logfile);
 }
@@ -272,88 +303,114 @@ void FixCfdFrozen::setup(int vflag) {
   in_setup_ = false;
 }
 
-void FixCfdFrozen::post_force(int) {
+// Drag, lift, Magnus and torque of particle i from the gas at its centre, into its state row.
+void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s) {
   namespace ph = erodem::physics;
   using ph::operator+;  // Vec3 is std::array: argument-dependent lookup does not find these
   using ph::operator-;
   using ph::operator*;
   double** x = atom->x;
   double** v = atom->v;
-  double** f = atom->f;
-  double** omega = atom->omega;
-  double** torque = atom->torque;
-  const double* radius = atom->radius;
-  const int* mask = atom->mask;
-  const int* type = atom->type;
-  const int nlocal = atom->nlocal;
   double* hint = hint_->vector_atom;
 
-  Vec3 g{0.0, 0.0, 0.0};
-  if (gravity_) gravity_->get_gravity(g.data());
+  const Vec3 xi{x[i][0], x[i][1], x[i][2]};
+  auto h = static_cast<erodem::field::Hint>(hint[i]);
+  erodem::field::GasSample gas;
+  const bool outside = field_->sample(xi, h, gas) == erodem::field::Location::Outside;
+  hint[i] = static_cast<double>(h);
+
+  const double d = 2.0 * atom->radius[i];
+  // Coarse-graining ratio alpha (MODEL.md eqs. 31-34): LIGGGHTS' per-type factor, 1 unless a
+  // coarse-graining command set it; the correlations then act on the originals d/alpha.
+  const double alpha = force->cg(atom->type[i]);
+  const Vec3 slip = gas.U - Vec3{v[i][0], v[i][1], v[i][2]};
   const bool spin = options_.magnus || options_.torque;
+  const Vec3 rotation =
+      spin ? 0.5 * gas.vorticity - Vec3{atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]}
+           : Vec3{0, 0, 0};
   const auto law = options_.drag == CfdFrozenOptions::Drag::SchillerNaumann
                        ? ph::DragLaw::SchillerNaumann
                        : ph::DragLaw::DiFelice;
 
-  for (int c = 0; c < kStepsOutside; ++c) local_[c] = 0.0;
+  const Vec3 zero{0.0, 0.0, 0.0};
+  const Vec3 drag = options_.drag == CfdFrozenOptions::Drag::Off
+                        ? zero
+                        : ph::drag_force(law, slip, d, rho_, mu_, alpha);
+  const Vec3 lift =
+      options_.lift ? ph::saffman_mei_lift_force(slip, gas.vorticity, d, rho_, mu_, alpha) : zero;
+  const Vec3 magnus =
+      options_.magnus ? ph::oesterle_dinh_lift_force(slip, rotation, d, rho_, mu_, alpha) : zero;
+  const Vec3 fluid_torque =
+      options_.torque ? ph::rotational_torque(rotation, d, rho_, mu_, alpha) : zero;
+
+  const Vec3 total = drag + lift + magnus + buoyancy(i, g);
+  if (!std::isfinite(total[0] + total[1] + total[2] + fluid_torque[0] + fluid_torque[1] +
+                     fluid_torque[2])) {
+    const std::string msg = std::string(kStyle) + ": non-finite gas force on particle " +
+                            std::to_string(atom->tag[i]) + " at (" + num(xi[0]) + ", " +
+                            num(xi[1]) + ", " + num(xi[2]) + ") m, step " +
+                            std::to_string(update->ntimestep);
+    error->one(FLERR, msg.c_str());
+  }
+  for (int k = 0; k < 3; ++k) {
+    s[kDragX + k] = drag[k];
+    s[kLiftX + k] = lift[k];
+    s[kMagnusX + k] = magnus[k];
+    s[kTorqueX + k] = fluid_torque[k];
+  }
+  s[kOutside] = outside ? 1.0 : 0.0;
+  s[kEvaluated] = 1.0;
+}
+
+// Buoyancy is not held: it depends only on the particle's size and on g (eq. 24).
+Vec3 FixCfdFrozen::buoyancy(int i, const Vec3& g) const {
+  if (!options_.buoyancy) return {0.0, 0.0, 0.0};
+  return erodem::physics::buoyancy_force(g, 2.0 * atom->radius[i], rho_, force->cg(atom->type[i]));
+}
+
+// Evaluates the particles that are due (all of them every `every` steps and in setup; a particle
+// without an evaluation yet, e.g. just inserted, at once), then applies every particle's held
+// forces. With every 1 all particles are evaluated every step.
+void FixCfdFrozen::post_force(int) {
+  double** f = atom->f;
+  double** torque = atom->torque;
+  const int* mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  double** state = state_->array_atom;
+  array_atom = state;  // the property/atom reallocates as atoms arrive: refresh each step
+  Vec3 g{0.0, 0.0, 0.0};
+  if (gravity_) gravity_->get_gravity(g.data());
+  const bool due = in_setup_ || update->ntimestep % options_.every == 0;
+
   reduced_ = false;
+  // Sums in locals (not members, which the compiler must assume f may alias): the held-force
+  // path runs for every particle every step and is only a few loads and adds.
+  double sum_drag[3] = {0, 0, 0}, sum_lift[3] = {0, 0, 0}, outside_now = 0;
+  const bool apply_torque = options_.torque;
 
   for (int i = 0; i < nlocal; ++i) {
-    double* out = per_atom_[i];
-    for (int c = 0; c < kColumns; ++c) out[c] = 0.0;
-    if (!(mask[i] & groupbit)) continue;
-
-    const Vec3 xi{x[i][0], x[i][1], x[i][2]};
-    auto h = static_cast<erodem::field::Hint>(hint[i]);
-    erodem::field::GasSample gas;
-    const bool outside = field_->sample(xi, h, gas) == erodem::field::Location::Outside;
-    hint[i] = static_cast<double>(h);
-
-    const double d = 2.0 * radius[i];
-    // Coarse-graining ratio alpha (MODEL.md eqs. 31-34): LIGGGHTS' per-type factor, 1 unless a
-    // coarse-graining command set it; the correlations then act on the originals d/alpha.
-    const double alpha = force->cg(type[i]);
-    const Vec3 slip = gas.U - Vec3{v[i][0], v[i][1], v[i][2]};
-    const Vec3 rotation =
-        spin ? 0.5 * gas.vorticity - Vec3{omega[i][0], omega[i][1], omega[i][2]} : Vec3{0, 0, 0};
-
-    const Vec3 zero{0.0, 0.0, 0.0};
-    const Vec3 drag = options_.drag == CfdFrozenOptions::Drag::Off
-                          ? zero
-                          : ph::drag_force(law, slip, d, rho_, mu_, alpha);
-    const Vec3 lift =
-        options_.lift ? ph::saffman_mei_lift_force(slip, gas.vorticity, d, rho_, mu_, alpha) : zero;
-    const Vec3 magnus =
-        options_.magnus ? ph::oesterle_dinh_lift_force(slip, rotation, d, rho_, mu_, alpha) : zero;
-    const Vec3 buoy = options_.buoyancy ? ph::buoyancy_force(g, d, rho_, alpha) : zero;
-    const Vec3 fluid_torque =
-        options_.torque ? ph::rotational_torque(rotation, d, rho_, mu_, alpha) : zero;
-
-    const Vec3 total = drag + lift + magnus + buoy;
-    if (!std::isfinite(total[0] + total[1] + total[2] + fluid_torque[0] + fluid_torque[1] +
-                       fluid_torque[2])) {
-      const std::string msg = std::string(kStyle) + ": non-finite gas force on particle " +
-                              std::to_string(atom->tag[i]) + " at (" + num(xi[0]) + ", " +
-                              num(xi[1]) + ", " + num(xi[2]) + ") m, step " +
-                              std::to_string(update->ntimestep);
-      error->one(FLERR, msg.c_str());
+    double* s = state[i];
+    if (!(mask[i] & groupbit)) {
+      for (int c = 0; c < kStateColumns; ++c) s[c] = 0.0;
+      continue;
     }
+    if (due || s[kEvaluated] == 0.0) evaluate(i, g, s);
+    const Vec3 b = buoyancy(i, g);
     for (int k = 0; k < 3; ++k) {
-      f[i][k] += total[k];
-      if (options_.torque) torque[i][k] += fluid_torque[k];
-      out[kDragX + k] = drag[k];
-      out[kLiftX + k] = lift[k];
-      out[kMagnusX + k] = magnus[k];
-      out[kTorqueX + k] = fluid_torque[k];
-      local_[kSumDragX + k] += drag[k];
-      local_[kSumLiftX + k] += lift[k] + magnus[k];
+      const double lift = s[kLiftX + k] + s[kMagnusX + k];
+      f[i][k] += s[kDragX + k] + lift + b[k];
+      if (apply_torque) torque[i][k] += s[kTorqueX + k];
+      sum_drag[k] += s[kDragX + k];
+      sum_lift[k] += lift;
     }
-    if (outside) {
-      out[kOutside] = 1.0;
-      local_[kNowOutside] += 1.0;
-      if (!in_setup_) local_[kStepsOutside] += 1.0;
-    }
+    outside_now += s[kOutside];
   }
+  for (int k = 0; k < 3; ++k) {
+    local_[kSumDragX + k] = sum_drag[k];
+    local_[kSumLiftX + k] = sum_lift[k];
+  }
+  local_[kNowOutside] = outside_now;
+  if (!in_setup_) local_[kStepsOutside] += outside_now;
 }
 
 double FixCfdFrozen::compute_vector(int n) {
@@ -379,19 +436,6 @@ void FixCfdFrozen::write_restart(FILE* fp) {
 void FixCfdFrozen::restart(char* buf) {
   std::memcpy(&steps_outside_total_, buf, sizeof(double));
   local_[kStepsOutside] = 0.0;
-}
-
-void FixCfdFrozen::grow_arrays(int nmax) {
-  memory->grow(per_atom_, nmax, kColumns, "cfd/frozen:per_atom");
-  array_atom = per_atom_;
-}
-
-void FixCfdFrozen::copy_arrays(int i, int j, int) {
-  for (int c = 0; c < kColumns; ++c) per_atom_[j][c] = per_atom_[i][c];
-}
-
-double FixCfdFrozen::memory_usage() {
-  return static_cast<double>(atom->nmax) * kColumns * sizeof(double);
 }
 
 }  // namespace erodem::plugins

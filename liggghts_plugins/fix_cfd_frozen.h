@@ -2,11 +2,12 @@
 //
 //   fix ID group cfd/frozen file FIELD.h5 [drag difelice|schiller_naumann|off]
 //       [lift saffman_mei|off] [magnus oesterle_dinh|off] [buoyancy yes|no]
-//       [torque rubinow_keller|off] [rho R] [mu M]
+//       [torque rubinow_keller|off] [rho R] [mu M] [every N]
 //
 // Every step (post_force) each particle of the group gets drag, Saffman-Mei lift, Magnus lift,
 // buoyancy and the fluid torque of the paper (MODEL.md eqs. 11-26), from the gas state
-// interpolated at its centre. This class only adapts: keywords, particle loop, per-particle state,
+// interpolated at its centre; with `every N` the gas state and the forces are re-evaluated on
+// steps that are multiples of N and held (per particle, migrating with it) in between. This class only adapts: keywords, particle loop, per-particle state,
 // MPI sums and output; the correlations are coupling/physics, the field is coupling/field.
 // Doc page: docs/fix_cfd_frozen.md.
 #pragma once
@@ -17,6 +18,7 @@
 
 #include "fix.h"
 #include "frozen_field.h"
+#include "physics/vec3.h"
 
 namespace LAMMPS_NS {
 class FixGravity;
@@ -36,6 +38,7 @@ struct CfdFrozenOptions {
   bool torque = true;     // rubinow_keller
   double rho = -1;        // gas density [kg/m3]; < 0: from the file
   double mu = -1;         // gas dynamic viscosity [Pa s]; < 0: from the file
+  int every = 1;          // re-evaluate the gas forces on steps that are multiples of this
 };
 
 // Parses the keyword/value pairs after the style name; throws std::invalid_argument with the
@@ -58,17 +61,21 @@ class FixCfdFrozen : public LAMMPS_NS::Fix {
   void write_restart(FILE* fp) override;
   void restart(char* buf) override;
 
-  void grow_arrays(int nmax) override;
-  void copy_arrays(int i, int j, int delflag) override;
-  double memory_usage() override;
-
-  // Per-atom output columns (f_ID[1..13] in dump custom), 0-based here.
-  enum Column { kDragX = 0, kLiftX = 3, kMagnusX = 6, kTorqueX = 9, kOutside = 12, kColumns = 13 };
+  // Per-atom output columns (f_ID[1..13] in dump custom), 0-based here. They are also the held
+  // state of `every N`; kEvaluated (not output) is 1 once the particle's forces were evaluated.
+  enum Column {
+    kDragX = 0, kLiftX = 3, kMagnusX = 6, kTorqueX = 9, kOutside = 12, kColumns = 13,
+    kEvaluated = 13, kStateColumns = 14
+  };
   // Global output vector (f_ID[1..8] in thermo), 0-based here.
   enum Output { kSumDragX = 0, kSumLiftX = 3, kNowOutside = 6, kStepsOutside = 7, kOutputs = 8 };
 
  private:
   void log_settings() const;
+  // Samples the gas at particle i and writes its forces and outside flag into `state` (a row of
+  // kStateColumns); returns false if it is outside the gas mesh. Aborts on a non-finite force.
+  void evaluate(int i, const erodem::physics::Vec3& g, double* state);
+  erodem::physics::Vec3 buoyancy(int i, const erodem::physics::Vec3& g) const;
 
   CfdFrozenOptions options_;
   std::unique_ptr<erodem::field::FrozenField> field_;
@@ -77,8 +84,9 @@ class FixCfdFrozen : public LAMMPS_NS::Fix {
 
   std::string hint_name_;                             // property/atom holding the location hint
   LAMMPS_NS::FixPropertyAtom* hint_ = nullptr;        // migrates, restarts (LIGGGHTS machinery)
+  std::string state_name_;                            // property/atom: kStateColumns per atom
+  LAMMPS_NS::FixPropertyAtom* state_ = nullptr;       // output columns = held forces; migrates
   LAMMPS_NS::FixGravity* gravity_ = nullptr;          // for buoyancy
-  double** per_atom_ = nullptr;                       // kColumns per local atom (array_atom)
 
   // This step's sums over the local particles, reduced lazily by compute_vector.
   std::array<double, kOutputs> local_{};

@@ -15,7 +15,7 @@ target_link_libraries(make_box_field PRIVATE erodem_field)
 # fix cfd/frozen: single particles in those fields vs analytic / independently computed solutions.
 set(ERODEM_CFD_FROZEN_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/cfd_frozen_checks.py)
 foreach(check relax_stokes relax_schiller settling outside shear_lift magnus spin_decay mpi restart
-              errors doc)
+              every_relax every_mpi every_restart errors doc)
   add_test(NAME plugins_cfd_frozen_${check}
            COMMAND ${ERODEM_PYTHON} ${ERODEM_CFD_FROZEN_CHECKS} ${check} --erodem $<TARGET_FILE:erodem>
                    --make-field $<TARGET_FILE:make_box_field> --mpirun ${MPIEXEC_EXECUTABLE})

@@ -26,6 +26,13 @@ the correlations written out again in this file (not by calling erodem's physics
                     trajectory as on 1 rank (to 1e-10 relative).
   restart           run N + write_restart + read_restart + run N = run N + run N (1e-12), with
                     the outside-mesh counter carried over.
+  every_relax       `every 10` (forces evaluated every 10th step, held in between) at Re ~ 70:
+                    still within 0.5 % of the RK4 solution of the continuous drag ODE (the hold
+                    lags the force by ~4.5 dt = 0.24 % of tau here, 200x the U-bend's N dt/tau);
+                    the per-atom drag is constant within each 10-step window and changes at its
+                    start (the hold is real).
+  every_mpi         `every 7`: the mpi check (held forces migrate with the particle).
+  every_restart     `every 7`: the restart check with N = 500 (not a multiple of 7).
   errors            bad input: each error message names the keyword/value/file and what is allowed.
   doc               the keyword table of docs/fix_cfd_frozen.md matches the one in the code.
 
@@ -197,16 +204,20 @@ def schiller_naumann_cd(re):
     return 24.0 / re * (1 + 0.15 * re ** 0.687) if re < 1000 else 0.44
 
 
-def check_relax_schiller(args, tmp):
+def check_relax_schiller(args, tmp, hold=1):
     d, rho_p, U = 100e-6, 2500.0, 10.0   # Re at full slip = 80
     box = (0, 0.01, 0, 0.01, 0, 0.01)
     field = make_field(args, tmp, "uniform.h5", (-0.001, -0.001, -0.001, 0.011, 0.011, 0.011),
                        u=(U, 0, 0))
     dt, steps, every = 1e-5, 8000, 200
+    extra = []
+    if hold > 1:  # per-atom drag every step, to see the hold windows
+        extra = ["dump d all custom 1 %s/dump.hold id f_cfd[1]" % tmp,
+                 'dump_modify d format "%d %.17e"']
     script = input_script(box, "p p p", (0.005, 0.005, 0.005), d, rho_p, dt, steps, every,
-                          "fix cfd all cfd/frozen file %s drag schiller_naumann buoyancy no" % field,
-                          thermo="step time v_vx")
-    _, log = run_erodem(args, tmp, script, "relax_schiller")
+                          "fix cfd all cfd/frozen file %s drag schiller_naumann buoyancy no "
+                          "every %d" % (field, hold), thermo="step time v_vx", extra=extra)
+    _, log = run_erodem(args, tmp, script, "relax_schiller_every%d" % hold)
     t = thermo_table(log)
 
     def accel(v):
@@ -226,12 +237,21 @@ def check_relax_schiller(args, tmp):
         k3 = accel(v + 0.5 * h * k2)
         k4 = accel(v + h * k3)
         v += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    if hold > 1:
+        # steps 0..hold-1 hold the setup's evaluation, hold..2 hold-1 that of step hold, ...
+        drag = [row[1] for _, row in read_dump(os.path.join(tmp, "dump.hold"))[:3 * hold]]
+        windows = [drag[k * hold:(k + 1) * hold] for k in range(3)]
+        if len(drag) < 3 * hold or any(len(set(w)) != 1 for w in windows) or \
+                len({w[0] for w in windows}) != 3:
+            sys.exit("FAIL every_relax: per-atom drag not held constant within each %d-step "
+                     "window / not re-evaluated at its start: %s" % (hold, drag))
     worst = max(abs(vx - ref[int(step)]) / U for step, vx in zip(t["Step"], t["vx"]))
+    name = "relax_schiller" if hold == 1 else "every_relax (every %d)" % hold
     if worst > TOL or t["vx"][-1] < 0.8 * U:
-        sys.exit("FAIL relax_schiller: off the RK4 solution by %.3e U (final v %.4f of %.1f m/s)"
-                 % (worst, t["vx"][-1], U))
-    print("OK relax_schiller: within %.2e U of the RK4 solution (v: 0 -> %.4f m/s)"
-          % (worst, t["vx"][-1]))
+        sys.exit("FAIL %s: off the RK4 solution by %.3e U (final v %.4f of %.1f m/s)"
+                 % (name, worst, t["vx"][-1], U))
+    print("OK %s: within %.2e U of the RK4 solution (v: 0 -> %.4f m/s)"
+          % (name, worst, t["vx"][-1]))
 
 
 def difelice_cd(re):
@@ -290,16 +310,17 @@ def check_outside(args, tmp):
           % (worst, t["cfd[8]"][-1]))
 
 
-def check_mpi(args, tmp):
+def check_mpi(args, tmp, hold=1):
     d, rho_p, U = 100e-6, 2500.0, 0.2
     box = (0, 0.02, 0, 0.01, 0, 0.01)   # longest in x: 2 ranks split at x = 0.01
     field = make_field(args, tmp, "uniform.h5", (-0.001, -0.001, -0.001, 0.021, 0.011, 0.011),
                        cells=(6, 3, 3), u=(U, 0, 0.02), shear=5.0)
     script = input_script(box, "p p p", (0.004, 0.005, 0.005), d, rho_p, 1e-4, 1500, 100,
-                          "fix cfd all cfd/frozen file %s buoyancy no" % field,
+                          "fix cfd all cfd/frozen file %s buoyancy no every %d" % (field, hold),
                           thermo="step time v_x v_vx v_vy v_vz f_cfd[1] f_cfd[4] f_cfd[5]")
     _, log1 = run_erodem(args, tmp, script, "mpi1")
     _, log2 = run_erodem(args, tmp, script, "mpi2", np=2)
+    name = "mpi" if hold == 1 else "every_mpi (every %d)" % hold
     if "2 by 1 by 1 MPI processor grid" not in open(log2).read():
         sys.exit("FAIL mpi: expected a 2 by 1 by 1 processor grid")
     t1, t2 = thermo_table(log1), thermo_table(log2)
@@ -313,8 +334,8 @@ def check_mpi(args, tmp):
             worst = max(worst, abs(a - b) / max(abs(a), 1e-300))
     if worst > 1e-10 or len(t1["Step"]) != len(t2["Step"]):
         sys.exit("FAIL mpi: 2-rank trajectory differs by %.3e relative" % worst)
-    print("OK mpi: crossing x = 0.01 m (x %.4f -> %.4f), 1 and 2 ranks agree to %.1e"
-          % (xs[0], xs[-1], worst))
+    print("OK %s: crossing x = 0.01 m (x %.4f -> %.4f), 1 and 2 ranks agree to %.1e"
+          % (name, xs[0], xs[-1], worst))
 
 
 def check_errors(args, tmp):
@@ -330,6 +351,8 @@ def check_errors(args, tmp):
         ("file %s lift" % good, ["keyword 'lift' needs a value; valid: saffman_mei, off"]),
         ("file %s mu -1.8e-5" % good, ["mu '-1.8e-5' invalid; must be a positive number [Pa s]"]),
         ("file %s drag off drag difelice" % good, ["keyword 'drag' given twice"]),
+        ("file %s every 0" % good, ["every '0' invalid; must be a positive integer"]),
+        ("file %s every 2.5" % good, ["every '2.5' invalid; must be a positive integer"]),
         ("drag off", ["keyword 'file' is required"]),
         ("file %s" % missing, [missing]),
         ("file %s" % novort, ["lift saffman_mei needs the gas vorticity", novort]),
@@ -437,7 +460,7 @@ def check_spin_decay(args, tmp):
           % (worst, rate))
 
 
-def check_restart(args, tmp):
+def check_restart(args, tmp, hold=1):
     # `run N` + write_restart + (new process) read_restart + `run N` equals `run N` + `run N` in one
     # process: the particle starts outside the gas mesh (counted), enters it and is carried by
     # uniform flow + shear with spin. (Both differ from one `run 2N` by ~1e-7: every run's setup
@@ -447,7 +470,7 @@ def check_restart(args, tmp):
     field = make_field(args, tmp, "part.h5", (0.006, -0.001, -0.001, 0.021, 0.011, 0.011),
                        cells=(5, 3, 3), u=(0.05, 0, 0), shear=20.0)
     n = 500
-    fix = "fix cfd all cfd/frozen file %s buoyancy no" % field
+    fix = "fix cfd all cfd/frozen file %s buoyancy no every %d" % (field, hold)
     common = dict(box=box, boundary="f p p", atom_xyz=(0.004, 0.005, 0.005), d=d, rho_p=rho_p,
                   dt=1e-4, every=n, fix_line=fix, vel=(0.1, 0, 0), steps=n,
                   thermo="step v_x v_vx v_vy v_wz f_cfd[4] f_cfd[5] f_cfd[7] f_cfd[8]")
@@ -462,7 +485,8 @@ def check_restart(args, tmp):
     if full["Step"][-1] != 2 * n or full["cfd[8]"][-1] <= 0 or full["x"][-1] < 0.006 \
             or worst > 1e-12:
         sys.exit("FAIL restart: run N + run N %s vs N + restart + N %s (worst %.3e)" % (a, b, worst))
-    print("OK restart: N + restart + N = N + N steps (%.1e relative); %d particle-steps outside "
+    print(("OK restart" if hold == 1 else "OK every_restart (every %d)" % hold) +
+          ": N + restart + N = N + N steps (%.1e relative); %d particle-steps outside "
           "before entering the gas" % (worst, full["cfd[8]"][-1]))
 
 
@@ -509,6 +533,9 @@ def check_doc(args, tmp):
 
 
 CHECKS = {"relax_stokes": check_relax_stokes, "relax_schiller": check_relax_schiller,
+          "every_relax": lambda a, t: check_relax_schiller(a, t, hold=10),
+          "every_mpi": lambda a, t: check_mpi(a, t, hold=7),
+          "every_restart": lambda a, t: check_restart(a, t, hold=7),
           "settling": check_settling, "outside": check_outside, "mpi": check_mpi,
           "errors": check_errors, "shear_lift": check_shear_lift, "magnus": check_magnus,
           "spin_decay": check_spin_decay, "restart": check_restart, "doc": check_doc}
