@@ -61,6 +61,22 @@ def progress_printer(printer, t_end):
     return on_line
 
 
+def drop_files_before_window(dem_dir):
+    """fix wear/siem writes its file from step 0 on; the files of the fill hold empty windows
+    (window_end <= window_start) and nothing else, so they are removed."""
+    for p in glob.glob(os.path.join(dem_dir, "wear_*.csv")):
+        head = {}
+        with open(p, encoding="utf-8") as f:
+            for line in f:
+                if not line.startswith("#"):
+                    break
+                m = re.match(r"#\s*(window_start_s|window_end_s)\s*=\s*(\S+)", line)
+                if m:
+                    head[m.group(1)] = float(m.group(2))
+        if len(head) == 2 and head["window_end_s"] <= head["window_start_s"]:
+            os.remove(p)
+
+
 def parse_mass_balance(log_path):
     text = open(log_path, encoding="utf-8", errors="replace").read()
     lines = [l for l in text.splitlines() if l.startswith("MASS_BALANCE ")]
@@ -114,6 +130,7 @@ def run(case_dir, v, options, printer):
     run_tool(cmd, dem_dir, os.path.join(case_dir, "logs", "erodem.log"),
              on_line=progress_printer(printer, t_end))
 
+    drop_files_before_window(dem_dir)
     raw = parse_mass_balance(os.path.join(dem_dir, "log.dem"))
     m = c["mass"]
     n_in, n_fl, n_out = (int(round(raw[k])) for k in ("inserted_n", "inflight_n", "out_n"))
