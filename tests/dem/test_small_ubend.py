@@ -38,7 +38,9 @@ class SmallUBend(unittest.TestCase):
             args += ["--set", s]
         rc, out = du.case_tool(*args, cwd=cls.tmp)
         assert rc == 0, out
-        cls.rc, cls.out = du.case_tool("run", cls.case, "--np", "2", cwd=cls.tmp)
+        # A relative case path, as a user types it: every stage (foam2h5 and erodem run in
+        # subdirectories) must still find the case.
+        cls.rc, cls.out = du.case_tool("run", "case", "--np", "2", cwd=cls.tmp)
         cls.keep = cls.rc != 0
 
     @classmethod

@@ -65,7 +65,8 @@ def cmd_run(args):
     from .stages import run_stages
     if args.np < 1:
         raise CaseError(f"--np {args.np}: must be >= 1")
-    run_stages(args.dir, until=args.until, force=args.force, options={"np": args.np},
+    # Stages run tools in subdirectories of the case: work with its absolute path.
+    run_stages(os.path.abspath(args.dir), until=args.until, force=args.force, options={"np": args.np},
                printer=lambda s: print(s, flush=True))
 
 
