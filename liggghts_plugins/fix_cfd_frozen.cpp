@@ -9,8 +9,8 @@
 // returns there (u_f = 0, curl u_f = 0): it is slowed towards rest, gets no shear lift, and is
 // counted (thermo f_ID[7], per-atom f_ID[13]).
 // `every N`: the forces are evaluated on steps that are multiples of N (and in every run's setup,
-// and on a particle's first step) and held in between: the held values are the per-atom output
-// columns, stored in a fix property/atom so that they migrate with the particle and restart.
+// and on a particle's first step) and held in between. The held force/torque and the per-atom
+// output columns are fix property/atom vectors, so they migrate with the particle and restart.
 #include "fix_cfd_frozen.h"
 
 #include <cerrno>
@@ -20,6 +20,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "atom.h"
@@ -218,6 +219,7 @@ FixCfdFrozen::FixCfdFrozen(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
 
   hint_name_ = std::string("cfd_frozen_hint_") + id;
   state_name_ = std::string("cfd_frozen_state_") + id;
+  held_name_ = std::string("cfd_frozen_held_") + id;
 }
 
 FixCfdFrozen::~FixCfdFrozen() = default;
@@ -226,8 +228,8 @@ int FixCfdFrozen::setmask() { return LAMMPS_NS::FixConst::POST_FORCE; }
 
 // The location hint per particle is a LIGGGHTS property/atom: it migrates with the particle, goes
 // into restart files and starts at kNoHint (-1, global search) for inserted particles. A hint is a
-// tetrahedron index stored in a double (exact below 2^53). The per-atom state (output columns =
-// held forces, and the evaluated flag) is a second property/atom, all zero for a new particle.
+// tetrahedron index stored in a double (exact below 2^53). The per-atom output columns and the
+// held force/torque (with the evaluated flag) are two more, all zero for a new particle.
 void FixCfdFrozen::post_create() {
   if (!modify->find_fix_property(hint_name_.c_str(), "property/atom", "scalar", 0, 0, style,
                                  false)) {
@@ -238,11 +240,15 @@ void FixCfdFrozen::post_create() {
     for (auto& w : words) args.push_back(&w[0]);
     modify->add_fix_property_atom(static_cast<int>(args.size()), args.data(), style);
   }
-  if (!modify->find_fix_property(state_name_.c_str(), "property/atom", "vector", kStateColumns, 0,
-                                 style, false)) {
-    std::vector<std::string> words = {state_name_, "all", "property/atom", state_name_, "vector",
+  const std::pair<const std::string*, int> vectors[] = {{&state_name_, kColumns},
+                                                         {&held_name_, kHeldColumns}};
+  for (const auto& [name, columns] : vectors) {
+    if (modify->find_fix_property(name->c_str(), "property/atom", "vector", columns, 0, style,
+                                  false))
+      continue;
+    std::vector<std::string> words = {*name, "all", "property/atom", *name, "vector",
                                       "yes", "no", "no"};
-    for (int c = 0; c < kStateColumns; ++c) words.emplace_back("0");
+    for (int c = 0; c < columns; ++c) words.emplace_back("0");
     std::vector<char*> args;
     for (auto& w : words) args.push_back(&w[0]);
     modify->add_fix_property_atom(static_cast<int>(args.size()), args.data(), style);
@@ -253,13 +259,16 @@ void FixCfdFrozen::pre_delete(bool unfixflag) {
   if (!unfixflag) return;
   if (modify->find_fix_id(hint_name_.c_str())) modify->delete_fix(hint_name_.c_str());
   if (modify->find_fix_id(state_name_.c_str())) modify->delete_fix(state_name_.c_str());
+  if (modify->find_fix_id(held_name_.c_str())) modify->delete_fix(held_name_.c_str());
 }
 
 void FixCfdFrozen::init() {
   hint_ = static_cast<LAMMPS_NS::FixPropertyAtom*>(
       modify->find_fix_property(hint_name_.c_str(), "property/atom", "scalar", 0, 0, style));
   state_ = static_cast<LAMMPS_NS::FixPropertyAtom*>(modify->find_fix_property(
-      state_name_.c_str(), "property/atom", "vector", kStateColumns, 0, style));
+      state_name_.c_str(), "property/atom", "vector", kColumns, 0, style));
+  held_ = static_cast<LAMMPS_NS::FixPropertyAtom*>(modify->find_fix_property(
+      held_name_.c_str(), "property/atom", "vector", kHeldColumns, 0, style));
   array_atom = state_->array_atom;
   gravity_ = nullptr;
   if (options_.buoyancy) {
@@ -304,7 +313,7 @@ void FixCfdFrozen::setup(int vflag) {
 }
 
 // Drag, lift, Magnus and torque of particle i from the gas at its centre, into its state row.
-void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s) {
+void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s, double* held) {
   namespace ph = erodem::physics;
   using ph::operator+;  // Vec3 is std::array: argument-dependent lookup does not find these
   using ph::operator-;
@@ -343,7 +352,9 @@ void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s) {
   const Vec3 fluid_torque =
       options_.torque ? ph::rotational_torque(rotation, d, rho_, mu_, alpha) : zero;
 
-  const Vec3 total = drag + lift + magnus + buoyancy(i, g);
+  const Vec3 buoy =
+      options_.buoyancy ? ph::buoyancy_force(g, d, rho_, alpha) : Vec3{0.0, 0.0, 0.0};
+  const Vec3 total = drag + lift + magnus + buoy;
   if (!std::isfinite(total[0] + total[1] + total[2] + fluid_torque[0] + fluid_torque[1] +
                      fluid_torque[2])) {
     const std::string msg = std::string(kStyle) + ": non-finite gas force on particle " +
@@ -357,15 +368,11 @@ void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s) {
     s[kLiftX + k] = lift[k];
     s[kMagnusX + k] = magnus[k];
     s[kTorqueX + k] = fluid_torque[k];
+    held[kHeldForceX + k] = total[k];
+    held[kHeldTorqueX + k] = fluid_torque[k];
   }
-  s[kOutside] = outside ? 1.0 : 0.0;
-  s[kEvaluated] = 1.0;
-}
-
-// Buoyancy is not held: it depends only on the particle's size and on g (eq. 24).
-Vec3 FixCfdFrozen::buoyancy(int i, const Vec3& g) const {
-  if (!options_.buoyancy) return {0.0, 0.0, 0.0};
-  return erodem::physics::buoyancy_force(g, 2.0 * atom->radius[i], rho_, force->cg(atom->type[i]));
+  s[kOutside] = held[kHeldOutside] = outside ? 1.0 : 0.0;
+  held[kHeldEvaluated] = 1.0;
 }
 
 // Evaluates the particles that are due (all of them every `every` steps and in setup; a particle
@@ -377,37 +384,29 @@ void FixCfdFrozen::post_force(int) {
   const int* mask = atom->mask;
   const int nlocal = atom->nlocal;
   double** state = state_->array_atom;
+  double** held = held_->array_atom;
   array_atom = state;  // the property/atom reallocates as atoms arrive: refresh each step
+
   Vec3 g{0.0, 0.0, 0.0};
   if (gravity_) gravity_->get_gravity(g.data());
   const bool due = in_setup_ || update->ntimestep % options_.every == 0;
-
-  reduced_ = false;
-  // Sums in locals (not members, which the compiler must assume f may alias): the held-force
-  // path runs for every particle every step and is only a few loads and adds.
-  double sum_drag[3] = {0, 0, 0}, sum_lift[3] = {0, 0, 0}, outside_now = 0;
   const bool apply_torque = options_.torque;
+  reduced_ = false;  // the force sums for thermo are formed on demand (compute_vector)
+  double outside_now = 0.0;
 
   for (int i = 0; i < nlocal; ++i) {
-    double* s = state[i];
+    double* h = held[i];
     if (!(mask[i] & groupbit)) {
-      for (int c = 0; c < kStateColumns; ++c) s[c] = 0.0;
+      for (int c = 0; c < kColumns; ++c) state[i][c] = 0.0;
+      for (int c = 0; c < kHeldColumns; ++c) h[c] = 0.0;
       continue;
     }
-    if (due || s[kEvaluated] == 0.0) evaluate(i, g, s);
-    const Vec3 b = buoyancy(i, g);
-    for (int k = 0; k < 3; ++k) {
-      const double lift = s[kLiftX + k] + s[kMagnusX + k];
-      f[i][k] += s[kDragX + k] + lift + b[k];
-      if (apply_torque) torque[i][k] += s[kTorqueX + k];
-      sum_drag[k] += s[kDragX + k];
-      sum_lift[k] += lift;
-    }
-    outside_now += s[kOutside];
-  }
-  for (int k = 0; k < 3; ++k) {
-    local_[kSumDragX + k] = sum_drag[k];
-    local_[kSumLiftX + k] = sum_lift[k];
+    if (due || h[kHeldEvaluated] == 0.0) evaluate(i, g, state[i], h);
+    // The held-step path: one 64-byte row read, force and torque added.
+    for (int k = 0; k < 3; ++k) f[i][k] += h[kHeldForceX + k];
+    if (apply_torque)
+      for (int k = 0; k < 3; ++k) torque[i][k] += h[kHeldTorqueX + k];
+    outside_now += h[kHeldOutside];
   }
   local_[kNowOutside] = outside_now;
   if (!in_setup_) local_[kStepsOutside] += outside_now;
@@ -415,6 +414,13 @@ void FixCfdFrozen::post_force(int) {
 
 double FixCfdFrozen::compute_vector(int n) {
   if (!reduced_) {
+    const double* const* state = state_->array_atom;
+    for (int c = 0; c < kNowOutside; ++c) local_[c] = 0.0;
+    for (int i = 0; i < atom->nlocal; ++i)  // zero rows outside the group
+      for (int k = 0; k < 3; ++k) {
+        local_[kSumDragX + k] += state[i][kDragX + k];
+        local_[kSumLiftX + k] += state[i][kLiftX + k] + state[i][kMagnusX + k];
+      }
     MPI_Allreduce(local_.data(), global_.data(), kOutputs, MPI_DOUBLE, MPI_SUM, world);
     reduced_ = true;
   }

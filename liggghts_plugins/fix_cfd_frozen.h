@@ -61,21 +61,20 @@ class FixCfdFrozen : public LAMMPS_NS::Fix {
   void write_restart(FILE* fp) override;
   void restart(char* buf) override;
 
-  // Per-atom output columns (f_ID[1..13] in dump custom), 0-based here. They are also the held
-  // state of `every N`; kEvaluated (not output) is 1 once the particle's forces were evaluated.
-  enum Column {
-    kDragX = 0, kLiftX = 3, kMagnusX = 6, kTorqueX = 9, kOutside = 12, kColumns = 13,
-    kEvaluated = 13, kStateColumns = 14
-  };
+  // Per-atom output columns (f_ID[1..13] in dump custom), 0-based here: the last evaluation.
+  enum Column { kDragX = 0, kLiftX = 3, kMagnusX = 6, kTorqueX = 9, kOutside = 12, kColumns = 13 };
+  // Held per-atom state of `every N`, one 64-byte row (all the held-step path reads): the total
+  // force and torque applied, the outside flag, and 1 once the particle has been evaluated.
+  enum Held { kHeldForceX = 0, kHeldTorqueX = 3, kHeldOutside = 6, kHeldEvaluated = 7,
+              kHeldColumns = 8 };
   // Global output vector (f_ID[1..8] in thermo), 0-based here.
   enum Output { kSumDragX = 0, kSumLiftX = 3, kNowOutside = 6, kStepsOutside = 7, kOutputs = 8 };
 
  private:
   void log_settings() const;
-  // Samples the gas at particle i and writes its forces and outside flag into `state` (a row of
-  // kStateColumns); returns false if it is outside the gas mesh. Aborts on a non-finite force.
-  void evaluate(int i, const erodem::physics::Vec3& g, double* state);
-  erodem::physics::Vec3 buoyancy(int i, const erodem::physics::Vec3& g) const;
+  // Samples the gas at particle i and writes its forces into its output row `out` (kColumns)
+  // and its held row `held` (kHeldColumns). Aborts on a non-finite force.
+  void evaluate(int i, const erodem::physics::Vec3& g, double* out, double* held);
 
   CfdFrozenOptions options_;
   std::unique_ptr<erodem::field::FrozenField> field_;
@@ -84,8 +83,10 @@ class FixCfdFrozen : public LAMMPS_NS::Fix {
 
   std::string hint_name_;                             // property/atom holding the location hint
   LAMMPS_NS::FixPropertyAtom* hint_ = nullptr;        // migrates, restarts (LIGGGHTS machinery)
-  std::string state_name_;                            // property/atom: kStateColumns per atom
-  LAMMPS_NS::FixPropertyAtom* state_ = nullptr;       // output columns = held forces; migrates
+  std::string state_name_;                            // property/atom: kColumns per atom
+  LAMMPS_NS::FixPropertyAtom* state_ = nullptr;       // output columns (array_atom); migrates
+  std::string held_name_;                             // property/atom: kHeldColumns per atom
+  LAMMPS_NS::FixPropertyAtom* held_ = nullptr;        // held force and torque; migrates
   LAMMPS_NS::FixGravity* gravity_ = nullptr;          // for buoyancy
 
   // This step's sums over the local particles, reduced lazily by compute_vector.

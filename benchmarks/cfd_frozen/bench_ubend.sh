@@ -59,25 +59,32 @@ one_run() {
 }
 
 printf "%-26s %5s %13s %10s %13s %10s %9s\n" variant ranks "p-steps/s" "ns/p-step" "p-steps/cpu-s" "cpu-ns/ps" "+cpu"
+inputs="in.nogas $(for e in $everies; do echo in.gas$e; done)"
 for np in $ranks; do
-  base=""
-  for input in in.nogas $(for e in $everies; do echo in.gas$e; done); do
-    best_wall=1e30 best_cpu=1e30 atoms=0
-    for _ in $(seq "$repeat"); do
-      read -r wall cpu_m atoms < <(one_run "$input" "$np" "$steps")
+  declare -A best_wall=() best_cpu=() atoms=()
+  # repeats outside, variants inside: a change of the machine's load hits all variants alike
+  for _ in $(seq "$repeat"); do
+    for input in $inputs; do
+      read -r wall cpu_m n < <(one_run "$input" "$np" "$steps")
       read -r _ cpu_0 _ < <(one_run "$input" "$np" 0)
-      best_wall=$(awk -v a="$best_wall" -v b="$wall" 'BEGIN {print (b < a) ? b : a}')
-      best_cpu=$(awk -v a="$best_cpu" -v b="$cpu_m" -v c="$cpu_0" 'BEGIN {d = b - c; print (d < a) ? d : a}')
+      atoms[$input]=$n
+      best_wall[$input]=$(awk -v a="${best_wall[$input]:-1e30}" -v b="$wall" 'BEGIN {print (b < a) ? b : a}')
+      best_cpu[$input]=$(awk -v a="${best_cpu[$input]:-1e30}" -v b="$cpu_m" -v c="$cpu_0" 'BEGIN {d = b - c; print (d < a) ? d : a}')
     done
+  done
+  base=""
+  for input in $inputs; do
     case $input in in.nogas) name="no gas forces" ;; *) name="cfd/frozen every ${input#in.gas}" ;; esac
     # particle-steps: atoms at the end x steps (a handful leave through the outlet on the way)
-    line=$(awk -v w="$best_wall" -v c="$best_cpu" -v n="$atoms" -v s="$steps" -v np="$np" -v base="$base" 'BEGIN {
+    line=$(awk -v w="${best_wall[$input]}" -v c="${best_cpu[$input]}" -v n="${atoms[$input]}" -v s="$steps" \
+               -v np="$np" -v base="$base" 'BEGIN {
       ps = n * s; cns = 1e9 * c / ps
       extra = (base == "") ? "-" : sprintf("%+.0f %%", 100 * (cns - base) / base)
       printf "%13.3e %10.1f %13.3e %10.1f %9s|%.4f", ps / w, 1e9 * w * np / ps, ps / c, cns, extra, cns }')
     [ -z "$base" ] && base=${line##*|}
     printf "%-26s %5d %s\n" "$name" "$np" "${line%|*}"
   done
+  unset best_wall best_cpu atoms
 done
 echo "load average $(cut -d' ' -f1-3 /proc/loadavg) (end)"
 echo "ns/p-step = wall time x ranks / particle-steps; cpu-ns/ps = CPU time of all ranks / particle-steps;"
