@@ -9,6 +9,7 @@ inserted = in flight + out + lost holds exactly with lost = 0, the inserted mass
 flow times the run time within one insertion batch, wear lands in the bend and the post stage
 writes its outputs; a second run resumes nothing (up to date).
 """
+import glob
 import json
 import os
 import sys
@@ -21,7 +22,8 @@ SETS = ["mesh.scale=0.3", "geometry.inlet_length=0.1", "geometry.outlet_length=0
         "geometry.r_over_d=1.5", "cfd.max_iterations=150", "cfd.report_every=50",
         "particles.diameter=500e-6", "particles.velocity=20.0",
         "particles.velocity_fluctuation=1.6", "dem.fill_time=0.01", "dem.wear_time=0.04",
-        "dem.output_interval=0.01", "dem.restart_interval=0.01", "dem.thermo_interval=0.005"]
+        "dem.output_interval=0.01", "dem.restart_interval=0.01", "dem.thermo_interval=0.005",
+        "dem.finnie=1e-9"]
 MASS_FLOW = 0.000208   # kg/s (template default, paper Table 1)
 RUN_TIME = 0.05        # s
 
@@ -84,6 +86,21 @@ class SmallUBend(unittest.TestCase):
         for f in ("wear_vs_angle.png", "wall_map.png", "wear_vs_angle.csv"):
             self.assertTrue(os.path.isfile(os.path.join(self.case, "post", f)), f)
         self.assertGreater(s["bend_wear_rate_m3_s"], 0.0)
+
+    def test_finnie_recorded_beside_siem(self):
+        # dem.finnie > 0 puts LIGGGHTS' own Finnie wear on the same wall: the last wall dump
+        # carries its `wear` field next to SIEM's, both positive on the triangles that were hit.
+        self.assertEqual(self.rc, 0, self.out[-3000:])
+        sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "cases", "post"))
+        from erodem_post.vtkdump import read_vtk_dump
+        dumps = sorted(glob.glob(os.path.join(self.case, "dem", "wall_*.vtk")),
+                       key=lambda p: int(os.path.basename(p)[5:-4]))
+        self.assertTrue(dumps, "no wall dump")
+        finnie = read_vtk_dump(dumps[-1], "wear", kind="depth", window=(0.0, 1.0))
+        siem = read_vtk_dump(dumps[-1], "siem_volume", kind="volume", window=(0.0, 1.0))
+        self.assertGreater(finnie.W.sum(), 0.0)
+        self.assertGreater(siem.W.sum(), 0.0)
+        self.assertGreater(((finnie.W > 0) & (siem.W > 0)).sum(), 0)
 
     def test_second_run_is_up_to_date(self):
         self.assertEqual(self.rc, 0, self.out[-3000:])

@@ -59,6 +59,8 @@ DEM_PARAMS = [
      "simulated time between progress lines"),
     ("dem.gas", "int", 1, "-", "0 or 1", lambda v: v in (0, 1),
      "1: gas forces from field.h5 (fix cfd/frozen); 0: no gas (tests)"),
+    ("dem.finnie", "float", 0.0, "1/Pa", ">= 0 (0: off)", _nonneg,
+     "k_finnie of LIGGGHTS' built-in Finnie wear, recorded beside SIEM for comparison (0: off)"),
     ("dem.seed", "int", 15485863, "-", "prime > 10000", _prime_seed,
      "random seed of the insertion"),
 ]

@@ -163,7 +163,13 @@ def build(v, bend, bounds):
     add("pair_style gran model hooke/stiffness tangential history")
     add("pair_coeff * *")
     add("timestep ${dt}")
-    add(f"fix wall all mesh/surface file ../geometry/wall.stl type {WALL_TYPE}")
+    if v["dem.finnie"] > 0:
+        # LIGGGHTS' own Finnie wear on the same wall, a reference beside SIEM (field `wear`)
+        k_f = _g(v["dem.finnie"])
+        add(f"fix m6 all property/global k_finnie peratomtypepair 2 {k_f} {k_f} {k_f} {k_f}")
+        add(f"fix wall all mesh/surface/stress file ../geometry/wall.stl type {WALL_TYPE} wear finnie")
+    else:
+        add(f"fix wall all mesh/surface file ../geometry/wall.stl type {WALL_TYPE}")
     add("fix walls all wall/gran model hooke/stiffness tangential history mesh n_meshes 1 meshes wall")
     add("# ---- contact: END ----")
     add("")
@@ -209,7 +215,8 @@ def build(v, bend, bounds):
     add("")
     add("# ---- output: wall VTK with wear fields, restart files, optional particle dump ----")
     add(f"dump dmesh all mesh/gran/VTK {out_every} wall_*.vtk siem_energy siem_volume "
-        "siem_impacts siem_rate siem_mass_rate wall")
+        "siem_impacts siem_rate siem_mass_rate" + (" stress wear" if v["dem.finnie"] > 0 else "")
+        + " wall")
     if v["dem.particle_dump_interval"] > 0:
         add(f"dump dpart all custom {steps_of(v['dem.particle_dump_interval'], dt)} "
             "particles_*.txt id x y z vx vy vz radius")
