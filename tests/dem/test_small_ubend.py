@@ -59,7 +59,8 @@ class SmallUBend(unittest.TestCase):
         self.assertRegex(self.out, r"time step [0-9.e-]+ s = particle-wall contact time")
         self.assertRegex(self.out, r"t = [0-9.]+ / 0.05 s, \d+ in flight, out ")
         self.assertIn("mass balance at t =", self.out)
-        self.assertTrue(os.path.isfile(os.path.join(self.case, "dem", "in.dem")))
+        with open(os.path.join(self.case, "dem", "in.dem"), encoding="utf-8") as f:
+            self.assertRegex(f.read(), r"cfd/frozen file ../field.h5 every 50 ")
 
     def test_particles_leave_and_mass_balance_holds(self):
         self.assertEqual(self.rc, 0, self.out[-3000:])

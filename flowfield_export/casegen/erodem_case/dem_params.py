@@ -59,6 +59,9 @@ DEM_PARAMS = [
      "simulated time between progress lines"),
     ("dem.gas", "int", 1, "-", "0 or 1", lambda v: v in (0, 1),
      "1: gas forces from field.h5 (fix cfd/frozen); 0: no gas (tests)"),
+    ("dem.gas_every", "int", 50, "-", "1 <= n <= 1000", lambda v: 1 <= v <= 1000,
+     "fix cfd/frozen `every`: gas forces re-evaluated every n steps and held in between "
+     "(50 x 9.4e-8 s = one contact time, 4e4 times shorter than the sand's response time)"),
     ("dem.finnie", "float", 0.0, "1/Pa", ">= 0 (0: off)", _nonneg,
      "k_finnie of LIGGGHTS' built-in Finnie wear, recorded beside SIEM for comparison (0: off)"),
     ("dem.seed", "int", 15485863, "-", "prime > 10000", _prime_seed,

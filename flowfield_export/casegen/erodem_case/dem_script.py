@@ -176,7 +176,8 @@ def build(v, bend, bounds):
     add("# ---- forces and integration ----")
     add(f"fix grav all gravity {_g(g_mag)} vector {' '.join(_g(x) for x in g_dir)}   # m/s^2, case gravity")
     if v["dem.gas"]:
-        add("fix gas all cfd/frozen file ../field.h5   # drag, lift, Magnus, buoyancy, torque (eqs. 11-26)")
+        add(f"fix gas all cfd/frozen file ../field.h5 every {v['dem.gas_every']}   "
+            "# drag, lift, Magnus, buoyancy, torque (eqs. 11-26), held between evaluations")
     add("fix integr all nve/sphere")
     add("")
     add("# ---- wear on the wall from t_fill on (SIEM, eqs. 27-28) ----")
