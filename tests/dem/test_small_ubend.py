@@ -110,6 +110,24 @@ class SmallUBend(unittest.TestCase):
         self.assertIn("[dem] up to date, skipped", out)
         self.assertIn("[post] up to date, skipped", out)
 
+    def test_stage_inputs_are_the_sections_each_stage_reads(self):
+        # A new particle size or wear window must keep the mesh and the gas solve (the study
+        # shares one gas field per geometry and gas velocity); a new gas velocity redoes them.
+        self.assertEqual(self.rc, 0, self.out[-3000:])
+        sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "flowfield_export",
+                                        "casegen"))
+        from erodem_case import stages
+        from erodem_case.params import load_case
+        values = load_case(os.path.join(self.case, "case.toml"))
+        fresh = {s.name: stages.is_up_to_date(self.case, s, values) for s in stages.STAGES}
+        self.assertEqual(set(fresh.values()), {True}, fresh)
+        for key, new, stale in (("particles.diameter", 400e-6, {"dem", "post"}),
+                                ("dem.wear_time", 0.05, {"dem", "post"}),
+                                ("gas.velocity", 15.24, {"mesh", "cfd", "export"})):
+            changed = dict(values, **{key: new})
+            got = {s.name for s in stages.STAGES if not stages.is_up_to_date(self.case, s, changed)}
+            self.assertEqual(got, stale, key)
+
 
 if __name__ == "__main__":
     unittest.main()

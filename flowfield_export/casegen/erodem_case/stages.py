@@ -1,10 +1,13 @@
 """The stage table of `erodem-case run` and the up-to-date logic.
 
-A stage runs when --force is given or when any of its outputs is missing or older than any of its
-inputs (case.toml and the previous stage's outputs). Every stage ends by writing its summary
-logs/<stage>.json, which is always one of its outputs, so a failed stage never looks done.
+A stage runs when --force is given, when any of its outputs is missing or older than any of its
+inputs (the previous stage's outputs), or when a value in the case.toml sections it reads has
+changed since it last ran: its summary logs/<stage>.json keeps a hash of those values. So a new
+particle size re-runs dem and post but keeps the mesh and the gas solve. Every stage ends by
+writing that summary, which is always one of its outputs, so a failed stage never looks done.
 To add a stage (dem, post): write its run function and append one Stage entry to STAGES.
 """
+import hashlib
 import json
 import os
 import time
@@ -23,6 +26,7 @@ class Stage:
     outputs: List[str]
     module: str            # erodem_case.<module>.run(case_dir, values, options, printer) -> dict
     help: str
+    sections: tuple = ()   # case.toml sections whose values the stage uses
 
     def run(self, *args):
         # imported on use: `erodem-case list/new` stay fast and numpy-free
@@ -38,18 +42,25 @@ MESH_OUTPUTS = ([f"foam/constant/polyMesh/{f}" for f in ("points", "faces", "own
                 + [f"geometry/{s}.stl" for s in ("wall", "inlet", "outlet")]
                 + ["geometry/bend.json", "foam/constant/erodem_bend.json"])
 
+# The mesh stage writes every OpenFOAM dictionary (grading from the gas Reynolds number, solver
+# controls), so the gas stages share one section set; the particle stages read the geometry
+# (gravity, bend) and their own sections.
+GAS_SECTIONS = ("geometry", "gas", "mesh", "cfd")
+DEM_SECTIONS = ("geometry", "particles", "dem")
+
 STAGES = [
     Stage("mesh", ["case.toml"], MESH_OUTPUTS + [summary_path("mesh")], "stage_mesh",
-          "blockMesh O-grid + checkMesh; STL walls and bend.json in geometry/"),
-    Stage("cfd", ["case.toml", summary_path("mesh")], [summary_path("cfd")], "stage_cfd",
-          "simpleFoam (RNG k-epsilon) to the residual target; vorticity"),
-    Stage("export", ["case.toml", summary_path("cfd")], ["field.h5", summary_path("export")],
-          "stage_export", "foam2h5: the solved case -> field.h5"),
-    Stage("dem", ["case.toml", summary_path("export")],
+          "blockMesh O-grid + checkMesh; STL walls and bend.json in geometry/", GAS_SECTIONS),
+    Stage("cfd", [summary_path("mesh")], [summary_path("cfd")], "stage_cfd",
+          "simpleFoam (RNG k-epsilon) to the residual target; vorticity", GAS_SECTIONS),
+    Stage("export", [summary_path("cfd")], ["field.h5", summary_path("export")],
+          "stage_export", "foam2h5: the solved case -> field.h5", GAS_SECTIONS),
+    Stage("dem", [summary_path("export")],
           ["dem/in.dem", "dem/mass_balance.json", summary_path("dem")], "stage_dem",
-          "erodem: particles fed through the inlet, wear on the wall, mass balance"),
-    Stage("post", ["case.toml", summary_path("dem")], ["post/summary.json", summary_path("post")],
-          "stage_post", "erodem-post: extrados wear vs bend angle, wall map, peaks, totals"),
+          "erodem: particles fed through the inlet, wear on the wall, mass balance", DEM_SECTIONS),
+    Stage("post", [summary_path("dem")], ["post/summary.json", summary_path("post")],
+          "stage_post", "erodem-post: extrados wear vs bend angle, wall map, peaks, totals",
+          DEM_SECTIONS),
 ]
 STAGE_NAMES = [s.name for s in STAGES]
 
@@ -61,12 +72,28 @@ def _mtime(path):
         return None
 
 
-def is_up_to_date(case_dir, stage):
+def inputs_hash(values, stage):
+    """Hash of the case values in the sections the stage reads (dotted keys 'section.key')."""
+    used = {k: values[k] for k in sorted(values) if k.split(".", 1)[0] in stage.sections}
+    return hashlib.sha256(json.dumps(used, sort_keys=True, default=str).encode()).hexdigest()
+
+
+def _recorded_hash(case_dir, stage):
+    try:
+        with open(os.path.join(case_dir, summary_path(stage.name)), encoding="utf-8") as f:
+            return json.load(f).get("inputs_hash")
+    except (OSError, ValueError):
+        return None
+
+
+def is_up_to_date(case_dir, stage, values):
     ins = [_mtime(os.path.join(case_dir, p)) for p in stage.inputs]
     outs = [_mtime(os.path.join(case_dir, p)) for p in stage.outputs]
     if any(t is None for t in outs) or any(t is None for t in ins):
         return False
-    return min(outs) >= max(ins)
+    if _recorded_hash(case_dir, stage) != inputs_hash(values, stage):
+        return False
+    return not ins or min(outs) >= max(ins)
 
 
 def run_stages(case_dir, until=None, force=False, options=None, printer=print):
@@ -80,13 +107,14 @@ def run_stages(case_dir, until=None, force=False, options=None, printer=print):
     os.makedirs(os.path.join(case_dir, "logs"), exist_ok=True)
     t_all = time.time()
     for stage in STAGES:
-        if not force and is_up_to_date(case_dir, stage):
+        if not force and is_up_to_date(case_dir, stage, values):
             printer(f"[{stage.name}] up to date, skipped")
         else:
             printer(f"[{stage.name}] {stage.help}")
             t0 = time.time()
             summary = stage.run(case_dir, values, options or {}, printer)
             summary["elapsed_s"] = round(time.time() - t0, 2)
+            summary["inputs_hash"] = inputs_hash(values, stage)
             with open(os.path.join(case_dir, summary_path(stage.name)), "w") as f:
                 json.dump(summary, f, indent=2)
                 f.write("\n")
