@@ -76,6 +76,27 @@ bool is_keyword(const char* word) {
 constexpr int kRestartFormat = 1;
 constexpr int kOutputColumns = 10; // id, cx, cy, cz, nx, ny, nz, area, E, impacts
 
+// Every rank's rows concatenated in rank order on rank 0 (empty elsewhere): the restart and CSV
+// writers need each triangle once, and each rank holds its owned triangles only.
+std::vector<double> gather_on_root(const std::vector<double>& mine, MPI_Comm world) {
+  int me = 0, nprocs = 1;
+  MPI_Comm_rank(world, &me);
+  MPI_Comm_size(world, &nprocs);
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(nprocs), offsets(nprocs, 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  int total = 0;
+  for (int p = 0; me == 0 && p < nprocs; ++p) {
+    offsets[p] = total;
+    total += counts[p];
+  }
+  std::vector<double> all(std::max(total, 1));
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+              MPI_DOUBLE, 0, world);
+  all.resize(total);
+  return all;
+}
+
 } // namespace
 
 // ------------------------------------------------------------------------------------------------
@@ -333,19 +354,8 @@ void FixWearSiem::write_restart(FILE* fp) {
     for (const SiemTriangleTotals& row : module->owned_totals()) {
       mine.insert(mine.end(), {static_cast<double>(row.id), row.energy, row.impacts});
     }
-    int count = static_cast<int>(mine.size());
-    std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-    MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-    int total = 0;
-    if (comm->me == 0) {
-      for (int p = 0; p < comm->nprocs; ++p) {
-        offsets[p] = total;
-        total += counts[p];
-      }
-    }
-    std::vector<double> all(std::max(total, 1));
-    MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-                MPI_DOUBLE, 0, world);
+    const std::vector<double> all = gather_on_root(mine, world);
+    const int total = static_cast<int>(all.size());
     if (comm->me == 0) {
       buffer.push_back(total / 3);
       buffer.insert(buffer.end(), all.begin(), all.begin() + total);
@@ -411,19 +421,8 @@ void FixWearSiem::write_mesh_file(const MeshModuleSiem& module, const std::strin
     mine.insert(mine.end(), {static_cast<double>(row.id), c[0], c[1], c[2], n[0], n[1], n[2],
                              mesh->areaElem(i), row.energy, row.impacts});
   }
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  int total = 0;
-  if (comm->me == 0) {
-    for (int p = 0; p < comm->nprocs; ++p) {
-      offsets[p] = total;
-      total += counts[p];
-    }
-  }
-  std::vector<double> all(std::max(total, 1));
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-              0, world);
+  const std::vector<double> all = gather_on_root(mine, world);
+  const int total = static_cast<int>(all.size());
 
   int ok = 1;
   if (comm->me == 0) {
