@@ -13,11 +13,11 @@ import argparse
 import os
 import re
 import subprocess
+import sys
 import tempfile
 
-MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-           "OMPI_MCA_btl_vader_single_copy_mechanism": "none",
-           "OMPI_MCA_rmaps_base_oversubscribe": "1"}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from liggghts_log import MPI_ENV  # noqa: E402
 
 INPUT = """atom_style granular
 atom_modify map array

@@ -46,9 +46,9 @@ import subprocess
 import sys
 import tempfile
 
-MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-           "OMPI_MCA_btl_vader_single_copy_mechanism": "none",
-           "OMPI_MCA_rmaps_base_oversubscribe": "1"}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from liggghts_log import MPI_ENV, thermo  # noqa: E402
+
 TOL = 0.005  # 0.5 %
 NEIGHBOR_SKIN = 2e-3  # m
 
@@ -69,16 +69,7 @@ def run(cmd, cwd, check=True):
 
 def thermo_table(log_path):
     """{column name: [values]} of the (single) thermo table of a LIGGGHTS log."""
-    header, rows, inside = [], [], False
-    with open(log_path) as f:
-        for line in f:
-            words = line.split()
-            if words[:1] == ["Step"]:
-                header, inside = words, True
-            elif line.startswith("Loop time"):
-                inside = False
-            elif inside and words:
-                rows.append([float(w) for w in words])
+    header, rows = thermo(log_path)
     return {name: [r[i] for r in rows] for i, name in enumerate(header)}
 
 

@@ -16,14 +16,13 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from liggghts_log import MPI_ENV, thermo  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 INPUT = os.path.join(HERE, "in.spheres_box")
 REGISTRY = os.path.join(REPO, "liggghts_plugins", "erodem_styles.cpp")
-# scripts/env.sh: OpenMPI as root in containers without the single-copy mechanism.
-MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-           "OMPI_MCA_btl_vader_single_copy_mechanism": "none",
-           "OMPI_MCA_rmaps_base_oversubscribe": "1"}
 
 
 def run(cmd, cwd):
@@ -33,18 +32,8 @@ def run(cmd, cwd):
 
 
 def thermo_table(log_path):
-    """Rows of numbers of the thermo table(s) in a LIGGGHTS log (between 'Step' and 'Loop time')."""
-    rows, inside = [], False
-    with open(log_path) as f:
-        for line in f:
-            words = line.split()
-            if words[:1] == ["Step"]:
-                inside = True
-            elif line.startswith("Loop time"):
-                inside = False
-            elif inside and words:
-                rows.append([float(w) for w in words])
-    return rows
+    """Rows of numbers of the thermo table(s) in a LIGGGHTS log."""
+    return thermo(log_path)[1]
 
 
 def run_input(exe_cmd, workdir, name):

@@ -45,11 +45,10 @@ import tempfile
 import reference_contact as ref
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))  # tests/plugins: shared log helpers
+from liggghts_log import MPI_ENV, thermo  # noqa: E402
+
 MESH = os.path.join(HERE, "strip.stl")
-# scripts/env.sh: OpenMPI as root in containers without the single-copy mechanism.
-MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-           "OMPI_MCA_btl_vader_single_copy_mechanism": "none",
-           "OMPI_MCA_rmaps_base_oversubscribe": "1"}
 
 # Particle and contact (kn/kt in the paper's ratio 2100:600, scaled up so that overlaps stay
 # below 0.5 % of the radius and the lever arm is unambiguous).
@@ -169,17 +168,7 @@ def run_erodem(args, workdir, script, procs=1, expect_fail=False):
 
 
 def thermo_rows(workdir):
-    rows, inside = [], False
-    with open(os.path.join(workdir, "log.case")) as f:
-        for line in f:
-            words = line.split()
-            if words[:1] == ["Step"]:
-                inside = True
-            elif line.startswith("Loop time"):
-                inside = False
-            elif inside and words:
-                rows.append([float(w) for w in words])
-    return rows
+    return thermo(os.path.join(workdir, "log.case"))[1]
 
 
 def read_csv(path):
