@@ -4,7 +4,7 @@
 // slip u = u_f - v_i and relative rotation Omega = curl u_f / 2 - omega_i:
 //   F_i += F_drag(u) + F_Saffman(u, curl u_f) + F_Magnus(u, Omega) + F_buoyancy(g)
 //   T_i += T_fluid(Omega)
-// (MODEL.md eqs. 11-13 / Schiller-Naumann, 15-19, 20-23, 24, 25-26; functions in coupling/physics).
+// (docs/model.md eqs. 11-13 / Schiller-Naumann, 15-19, 20-23, 24, 25-26; functions in coupling/physics).
 // A particle whose centre lies outside the gas mesh sees the no-slip wall state the field library
 // returns there (u_f = 0, curl u_f = 0): it is slowed towards rest, gets no shear lift, and is
 // counted (thermo f_ID[7], per-atom f_ID[13]).
@@ -329,7 +329,7 @@ void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s, double* held) {
   hint[i] = static_cast<double>(h);
 
   const double d = 2.0 * atom->radius[i];
-  // Coarse-graining ratio alpha (MODEL.md eqs. 31-34): LIGGGHTS' per-type factor, 1 unless a
+  // Coarse-graining ratio alpha (docs/model.md eqs. 31-34): LIGGGHTS' per-type factor, 1 unless a
   // coarse-graining command set it; the correlations then act on the originals d/alpha.
   const double alpha = force->cg(atom->type[i]);
   const Vec3 slip = gas.U - Vec3{v[i][0], v[i][1], v[i][2]};

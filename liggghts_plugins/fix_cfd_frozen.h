@@ -5,7 +5,7 @@
 //       [torque rubinow_keller|off] [rho R] [mu M] [every N]
 //
 // Every step (post_force) each particle of the group gets drag, Saffman-Mei lift, Magnus lift,
-// buoyancy and the fluid torque of the paper (MODEL.md eqs. 11-26), from the gas state
+// buoyancy and the fluid torque of the paper (docs/model.md eqs. 11-26), from the gas state
 // interpolated at its centre; with `every N` the gas state and the forces are re-evaluated on
 // steps that are multiples of N and held (per particle, migrating with it) in between. This class only adapts: keywords, particle loop, per-particle state,
 // MPI sums and output; the correlations are coupling/physics, the field is coupling/field.

@@ -526,7 +526,7 @@ void FixWearSiem::write_mesh_file(const MeshModuleSiem& module, const std::strin
     const double window = now - s.start_time;
     std::ofstream out(path);
     out << std::setprecision(10);
-    out << "# erodem wear/siem: shear impact energy wear (MODEL.md eqs. 27-28)\n"
+    out << "# erodem wear/siem: shear impact energy wear (docs/model.md eqs. 27-28)\n"
         << "# mesh = " << module.fix_mesh_surface()->id << "\n"
         << "# window_start_s = " << s.start_time << "\n"
         << "# window_end_s = " << now << "\n"

@@ -1,7 +1,7 @@
 // fix ID group wear/siem mesh MESHID [MESHID ...] flow_pressure P [k K] [start T]
 //     [wall_density RHO] [file PATH every N] [impacts PATTERN]
 //
-// Shear impact energy model (SIEM) wear of mesh walls (MODEL.md eqs. 27-28; docs/fix_wear_siem.md):
+// Shear impact energy model (SIEM) wear of mesh walls (docs/model.md eqs. 27-28; docs/fix_wear_siem.md):
 // per triangle of each named wall mesh, the shear impact energy E_shear = -sum F_ct.v_t dt over
 // particle contacts (only while F_ct.v_t < 0 and F_ct.v < 0), the number of impacts, the removed
 // volume W = E_shear/(k p) and the wear rate over the window that starts at `start`.

@@ -1,4 +1,4 @@
-// SIEM wear accumulator of one wall mesh (see mesh_module_siem.h; MODEL.md eqs. 27-28).
+// SIEM wear accumulator of one wall mesh (see mesh_module_siem.h; docs/model.md eqs. 27-28).
 #include "mesh_module_siem.h"
 
 #include <algorithm>

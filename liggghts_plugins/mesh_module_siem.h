@@ -2,7 +2,7 @@
 // into a `fix mesh/surface` (mesh_module_injection.h), ahead of `stress`, so that it sees every
 // particle-wall contact of that mesh with the force on the particle.
 //
-// Per contact step (MODEL.md eq. 28, physics/siem.h for the sign convention):
+// Per contact step (docs/model.md eq. 28, physics/siem.h for the sign convention):
 //   n = delta/|delta| (delta: particle centre -> contact point), F_ct = F - (F.n) n with F the
 //   contact force on the particle, v_c = v + omega x delta - v_wall, v_t = v_c - (v_c.n) n,
 //   dE = -F_ct.v_t dt while F_ct.v_t < 0 and F_ct.(v - v_wall) < 0,

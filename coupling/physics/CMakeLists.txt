@@ -1,4 +1,4 @@
-# erodem_physics: the paper's correlations (MODEL.md eqs. 6-34) as plain functions. Depends on the
+# erodem_physics: the paper's correlations (docs/model.md eqs. 6-34) as plain functions. Depends on the
 # C++ standard library only. Hot per-particle functions are inline in the headers; shape helpers
 # are compiled in shape.cpp. Include as "physics/<name>.h".
 add_library(erodem_physics STATIC shape.cpp)

@@ -1,4 +1,4 @@
-// Buoyancy of a particle in a gas at rest in the gravity field (MODEL.md eq. 24), and the sphere
+// Buoyancy of a particle in a gas at rest in the gravity field (docs/model.md eq. 24), and the sphere
 // volume it uses. SI: gravity [m/s2], diameter [m], density [kg/m3]; force [N].
 #pragma once
 

@@ -1,4 +1,4 @@
-// Coarse graining (MODEL.md eqs. 30-34): one coarse particle of diameter d stands for alpha^3
+// Coarse graining (docs/model.md eqs. 30-34): one coarse particle of diameter d stands for alpha^3
 // original particles of diameter d/alpha moving with the same velocities.
 //
 // The rule applied to every fluid force in this library: evaluate the correlation for one

@@ -1,4 +1,4 @@
-// Linear spring-dashpot contact helpers (MODEL.md eqs. 6-7: F_n = -k d_n - eta v_n): damping from
+// Linear spring-dashpot contact helpers (docs/model.md eqs. 6-7: F_n = -k d_n - eta v_n): damping from
 // the restitution coefficient (Ting & Corkum 1992; the damped-oscillator solution), contact time,
 // the inverse relation and a time step. SI: stiffness k [N/m], mass [kg], damping eta [kg/s],
 // time [s]. The contact is taken to end when the overlap returns to zero (half a damped period).

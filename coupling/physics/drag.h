@@ -1,4 +1,4 @@
-// Drag coefficients and drag forces on a particle in a gas (MODEL.md eqs. 11-14, 31-32).
+// Drag coefficients and drag forces on a particle in a gas (docs/model.md eqs. 11-14, 31-32).
 //
 // Forces take the slip velocity u_f - u_p [m/s] and return the force on the particle [N], along
 // the slip. Each takes the coarse-graining ratio alpha (coarse_graining.h): the correlation is

@@ -1,4 +1,4 @@
-// Lift forces on a particle in a gas: Saffman shear lift with Mei's correction (MODEL.md eqs.
+// Lift forces on a particle in a gas: Saffman shear lift with Mei's correction (docs/model.md eqs.
 // 15-19, 33-34) and Magnus (slip-rotation) lift of Oesterle & Bui Dinh (eqs. 20-23).
 //
 // Inputs: slip u_f - u_p [m/s], gas vorticity curl u_f [1/s] or relative rotation

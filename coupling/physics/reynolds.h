@@ -1,4 +1,4 @@
-// Reynolds numbers of a particle in a gas (MODEL.md eqs. 12, 18, 22; Saffman/Mei shear Reynolds
+// Reynolds numbers of a particle in a gas (docs/model.md eqs. 12, 18, 22; Saffman/Mei shear Reynolds
 // number as in OpenFOAM's SaffmanMeiLift). All take SI values: density [kg/m3], speed [m/s],
 // rate [1/s], diameter [m], dynamic viscosity [Pa s]; they return a plain number.
 #pragma once

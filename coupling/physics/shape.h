@@ -1,5 +1,5 @@
 // Shape descriptors of ellipsoidal particles for the non-spherical drag (Hoelzer & Sommerfeld 2008,
-// MODEL.md eq. 14) and same-mass shapes (paper Fig. 12): volume-equivalent diameter, exact spheroid
+// docs/model.md eq. 14) and same-mass shapes (paper Fig. 12): volume-equivalent diameter, exact spheroid
 // surface area, sphericity phi, crosswise sphericity phi_perp and lengthwise sphericity phi_par as
 // functions of aspect ratio and orientation to the flow. Derivations and tests: docs/physics.md.
 //

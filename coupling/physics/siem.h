@@ -1,4 +1,4 @@
-// Shear impact energy model (SIEM) of wall wear (MODEL.md eqs. 27-28; Zhao, Ma, Xu & Zheng,
+// Shear impact energy model (SIEM) of wall wear (docs/model.md eqs. 27-28; Zhao, Ma, Xu & Zheng,
 // Particuology 34 (2017) 81; factor 4 as printed in the paper): per contact step, the shear impact
 // energy increment, and the removed wall volume. SI: force [N], velocity [m/s], time [s],
 // energy [J], pressure [Pa], volume [m3].

@@ -1,5 +1,5 @@
 // Fluid torque on a rotating particle: Rubinow & Keller (1961) / Dennis, Singh & Ingham (1980)
-// (MODEL.md eqs. 25-26). Input: relative rotation Omega = 0.5 curl u_f - omega_p [1/s]; output:
+// (docs/model.md eqs. 25-26). Input: relative rotation Omega = 0.5 curl u_f - omega_p [1/s]; output:
 // torque on the particle [N m], along Omega, i.e. opposing the particle's rotation relative to the
 // gas. Above Re_r = 100, where the paper gives no form, the Dennis form is kept (continuous, no
 // new constant; Kratos' torque law applies the same form up to Re_r = 1000). Coarse graining:

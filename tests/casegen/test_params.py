@@ -14,7 +14,7 @@ class TemplateTest(unittest.TestCase):
         self.assertRegex(out, r"(?m)^elbow90\s")
 
     def test_paper_values_in_templates(self):
-        # values from the paper (MODEL.md: Table 1 and the validation case)
+        # values from the paper (docs/model.md: Table 1 and the validation case)
         u = read_toml(os.path.join(TEMPLATES, "ubend.toml"))
         self.assertEqual(u["geometry"]["diameter"], 0.041)
         self.assertAlmostEqual(u["geometry"]["inlet_length"], 20 * 0.041)

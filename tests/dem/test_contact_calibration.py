@@ -7,7 +7,7 @@ velocity the test measures
   * the contact time: zero crossings of the overlap r - (distance of the centre from the facet
     plane), interpolated linearly between steps;
   * the restitution: minus the ratio of the normal velocities after and before.
-Expected values are computed here from the paper's Table 1 (MODEL.md: k_n = 2100 N/m, e = 0.8)
+Expected values are computed here from the paper's Table 1 (docs/model.md: k_n = 2100 N/m, e = 0.8)
 with the damped linear oscillator (textbook; Ting & Corkum, J. Eng. Mech. 1992 for eta(e)):
   eta = -2 ln e sqrt(m k / (ln^2 e + pi^2)),  t_c = pi / sqrt(k/m_eff - (eta / (2 m_eff))^2)
 with m_eff = m for the wall and m/2 for two equal spheres; within 1 % (pair e: 2 %, see there).

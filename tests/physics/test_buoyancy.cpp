@@ -1,4 +1,4 @@
-// Buoyancy (MODEL.md eq. 24) against hand calculation.
+// Buoyancy (docs/model.md eq. 24) against hand calculation.
 #include <gtest/gtest.h>
 
 #include "physics/buoyancy.h"

@@ -1,4 +1,4 @@
-// Coarse graining (MODEL.md eqs. 30-34): every fluid force on a coarse particle of diameter d with
+// Coarse graining (docs/model.md eqs. 30-34): every fluid force on a coarse particle of diameter d with
 // ratio alpha equals alpha^3 times the force on an original particle of diameter d/alpha at the
 // same velocities; the torque alpha^5 times (same spin relaxation). Also the paper's corrected eqs.
 // 32 and 34 written out independently, and where the printed forms differ.

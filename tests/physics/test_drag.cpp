@@ -1,4 +1,4 @@
-// Drag coefficients and forces (MODEL.md eqs. 11-14) against hand calculations, the Stokes limit,
+// Drag coefficients and forces (docs/model.md eqs. 11-14) against hand calculations, the Stokes limit,
 // the reference tables schiller_naumann_cd.csv and hoelzer_sommerfeld_cd.csv, and branch points.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Saffman-Mei lift (MODEL.md eqs. 15-19) and Oesterle-Dinh Magnus lift (eqs. 20-23) against
+// Saffman-Mei lift (docs/model.md eqs. 15-19) and Oesterle-Dinh Magnus lift (eqs. 20-23) against
 // Saffman's (1965) and Rubinow & Keller's (1961) analytic results, hand calculations and branch
 // points.
 #include <gtest/gtest.h>

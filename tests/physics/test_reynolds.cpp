@@ -1,4 +1,4 @@
-// Reynolds numbers (MODEL.md eqs. 12, 18, 22) against hand calculation with the paper's Table 1
+// Reynolds numbers (docs/model.md eqs. 12, 18, 22) against hand calculation with the paper's Table 1
 // air.
 #include <gtest/gtest.h>
 

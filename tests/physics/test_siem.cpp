@@ -1,4 +1,4 @@
-// SIEM wear (MODEL.md eqs. 27-28): sign convention, the accumulation conditions, an analytic
+// SIEM wear (docs/model.md eqs. 27-28): sign convention, the accumulation conditions, an analytic
 // sliding stop, and the removed volume.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Rotational fluid torque (MODEL.md eqs. 25-26) against the Stokes/Rubinow-Keller torque, hand
+// Rotational fluid torque (docs/model.md eqs. 25-26) against the Stokes/Rubinow-Keller torque, hand
 // calculations of the Dennis branch, the branch points and the sign.
 #include <gtest/gtest.h>
 

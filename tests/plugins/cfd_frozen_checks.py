@@ -363,7 +363,7 @@ def check_errors(args, tmp):
 
 
 def saffman_mei_lift(slip, vort, d):
-    """Saffman (1965) lift with Mei's (1992) correction, written out (MODEL.md eqs. 15-19)."""
+    """Saffman (1965) lift with Mei's (1992) correction, written out (docs/model.md eqs. 15-19)."""
     u, w = norm(slip), norm(vort)
     re = RHO_F * d * u / MU_F
     beta = d * w / (2 * u)
@@ -374,7 +374,7 @@ def saffman_mei_lift(slip, vort, d):
 
 
 def oesterle_dinh_lift(slip, rot, d):
-    """Magnus lift of Oesterle & Bui Dinh (1998), written out (MODEL.md eqs. 20-23)."""
+    """Magnus lift of Oesterle & Bui Dinh (1998), written out (docs/model.md eqs. 20-23)."""
     re_p = RHO_F * d * norm(slip) / MU_F
     re_r = RHO_F * d * d * norm(rot) / MU_F
     c_im = 0.45 + (re_r / re_p - 0.45) * math.exp(-0.05684 * re_r ** 0.4 * re_p ** 0.3)

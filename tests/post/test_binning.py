@@ -19,7 +19,7 @@ from erodem_post import PostError  # noqa: E402
 from erodem_post.binning import bin_edges, profile  # noqa: E402
 from erodem_post.geometry import BendGeometry  # noqa: E402
 
-RHO = 2700.0   # aluminium, MODEL.md Table 1
+RHO = 2700.0   # aluminium, docs/model.md Table 1
 T0, T1 = 1.0, 3.0
 
 

@@ -136,7 +136,7 @@ class PostCase(unittest.TestCase):
 class Elbow(unittest.TestCase):
     def test_90_degree_elbow_with_penetration_per_mass(self):
         # Validation-case measure (Chen et al. 2004): penetration per particle mass, m/kg =
-        # rate (m/s) / particle mass flow (kg/s). Uniform 4e-10 m/s at 2.08e-4 kg/s (MODEL.md)
+        # rate (m/s) / particle mass flow (kg/s). Uniform 4e-10 m/s at 2.08e-4 kg/s (docs/model.md)
         # -> 4e-10 / 2.08e-4 = 1.923e-6 m/kg in every bin; 90 / 3 = 30 bins.
         with tempfile.TemporaryDirectory() as d:
             bend = fx.default_bend(R=0.0381, angle=90.0, D=0.0254, L_in=0.05, L_out=0.05)

@@ -19,7 +19,7 @@ def gauss(mu, h, sigma):
 
 class Peaks(unittest.TestCase):
     def test_three_zones_of_the_paper(self):
-        # The paper's zones (MODEL.md, finding 1): 35, 105, 173 deg, zone 1 > zone 2 > zone 3.
+        # The paper's zones (docs/model.md, finding 1): 35, 105, 173 deg, zone 1 > zone 2 > zone 3.
         y = 1e-11 + gauss(35, 3e-10, 6) + gauss(105, 2e-10, 8) + gauss(173, 1e-10, 5)
         found = find_peaks(MID, y)
         self.assertEqual(len(found), 3)

@@ -2,7 +2,7 @@
 
 Main study: a size sweep (60-250 um at 30.48 m/s) and a velocity sweep (15.24-45.72 m/s at
 150 um) sharing the base run d150_u30.48, with Gaussian extrados zones at chosen angles and
-heights (heights fall with size and rise with velocity as the paper says, MODEL.md findings 2
+heights (heights fall with size and rise with velocity as the paper says, docs/model.md findings 2
 and 3; zone 1 > zone 2 > zone 3, finding 1). The base run is fed 2.5 times less (rate_scale
 2.5) and its zone 1 drifts during the window (sub-window factors 0.8, 0.8, 1.2, 1.2), so the
 first half of the window has 0.8 of the whole window's zone-1 rate: relative change 0.2.

@@ -121,7 +121,7 @@ class Parse(unittest.TestCase):
     def test_the_fix_writers_layout(self):
         # The comment block exactly as liggghts_plugins/fix_wear_siem.cpp write_mesh_file()
         # writes it (incl. a '# units:' line with '=' signs and 'nan' wall density).
-        text = ("# erodem wear/siem: shear impact energy wear (MODEL.md eqs. 27-28)\n"
+        text = ("# erodem wear/siem: shear impact energy wear (docs/model.md eqs. 27-28)\n"
                 "# mesh = bendwall\n# window_start_s = 0.5\n# window_end_s = 1.5\n"
                 "# flow_pressure_Pa = 1e+09\n# k = 4\n# wall_density_kg_m3 = nan\n"
                 "# time = 1.5\n# step = 150000\n"

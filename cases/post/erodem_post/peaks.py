@@ -1,4 +1,4 @@
-"""Peak finder for binned wear curves: the wear zones of the extrados (MODEL.md, finding 1).
+"""Peak finder for binned wear curves: the wear zones of the extrados (docs/model.md, finding 1).
 
 Steps (docs/post.md):
 1. empty bins (NaN) count as zero wear;

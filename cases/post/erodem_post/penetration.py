@@ -1,6 +1,6 @@
 """erodem-penetration: the report of a validation study (docs/study.md): extrados penetration per
 mass of sand (m/kg) against bend angle for each run of STUDY/study.json, the measure of the
-90-degree elbow validation (MODEL.md "Cases"; Chen, McLaury & Shirazi 2004 report penetration
+90-degree elbow validation (docs/model.md "Cases"; Chen, McLaury & Shirazi 2004 report penetration
 per mass of sand). It does not depend on the feed: rate / mass flow of the run itself.
 
     erodem-penetration STUDY_DIR [--out DIR]

@@ -1,7 +1,7 @@
 """Figures of the post-processing (matplotlib, Agg backend: no display needed).
 
 Every figure states its quantities with SI units on the axes; the paper's three extrados wear
-zones (MODEL.md finding 1: 30-40, 100-110, 170-180 deg) are shaded on 180-degree bends for
+zones (docs/model.md finding 1: 30-40, 100-110, 170-180 deg) are shaded on 180-degree bends for
 orientation, and the peaks found by erodem_post.peaks are marked.
 """
 
@@ -11,7 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-# The paper's wear zones on the extrados of the U-bend, deg (MODEL.md, finding 1).
+# The paper's wear zones on the extrados of the U-bend, deg (docs/model.md, finding 1).
 PAPER_ZONES_DEG = ((30.0, 40.0), (100.0, 110.0), (170.0, 180.0))
 _DPI = 120
 

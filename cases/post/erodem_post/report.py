@@ -236,7 +236,7 @@ def markdown(study, data, verdicts, figs, gas, out, tables):
                  f"{_f(r.r_over_d, 'g')} | {_f(r.mass_flow_kg_s, '.4g')} | {r.rate_scale:.4g} | "
                  f"`{os.path.relpath(r.case_dir, study.root)}`"
                  + ("" if d.has_wear else f" ({d.note})") + " |")
-    L += ["", "## Findings of the paper (MODEL.md), decided from the numbers", ""]
+    L += ["", "## Findings of the paper (docs/model.md), decided from the numbers", ""]
     for v in verdicts:
         L.append(f"- **Finding {v.finding}: {v.verdict}.** {v.claim}.")
         for r in v.reasons:

@@ -1,4 +1,4 @@
-"""Findings 1-3 of the paper (MODEL.md) decided from a study's numbers, for erodem-report.
+"""Findings 1-3 of the paper (docs/model.md) decided from a study's numbers, for erodem-report.
 
 A difference a - b counts as significant only when |a - b| > 2 sqrt(se_a^2 + se_b^2) (se: batch
 means over the sub-windows, already scaled to the paper's mass flow); without standard errors

@@ -33,7 +33,7 @@ from .report_zones import zone_stats
 from .wearfile import EmptyWindow, assemble, read_wear_csv
 
 _TOL_S = 1e-9
-# The paper's run: 1 s of feed before wear counts, then 10 s of accumulation (MODEL.md, Cases).
+# The paper's run: 1 s of feed before wear counts, then 10 s of accumulation (docs/model.md, Cases).
 PAPER_SIMULATED_S = 11.0
 
 

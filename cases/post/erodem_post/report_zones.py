@@ -1,6 +1,6 @@
 """Wear zones of the extrados curve and their numbers, for erodem-report (docs/report.md).
 
-The paper's three zones (MODEL.md finding 1: 30-40, 100-110, 170-180 deg) are widened so that a
+The paper's three zones (docs/model.md finding 1: 30-40, 100-110, 170-180 deg) are widened so that a
 zone shifted by the gas velocity (finding 3: zone 1 "clearly later" at 15.24 m/s, zone 2 at
 90-120 deg) still falls inside its window:
     zone 1 = 20-60 deg, zone 2 = 80-130 deg, zone 3 = 150-180 deg   (bins whose centre lies inside).

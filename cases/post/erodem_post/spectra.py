@@ -2,7 +2,7 @@
 
 Reads the per-impact CSV files of `fix wear/siem ... impacts` (erodem_post.impacts), places each
 contact point on the bend (erodem_post.geometry: bend angle theta, circumferential angle phi) and
-sorts it into the zones of the paper (MODEL.md finding 1, widened to hold the peaks' shoulders:
+sorts it into the zones of the paper (docs/model.md finding 1, widened to hold the peaks' shoulders:
 zone 1 = 20-60, zone 2 = 80-130, zone 3 = 150-180 deg), by default within the extrados band
 |phi| <= band/2. Per run and zone:
     impacts per second in a bin = impacts in the bin / window (s)   (runs of any window compare)
@@ -28,7 +28,7 @@ from .plotting import _DPI, plt
 from .post import write_csv
 from .runs import case_or_files
 
-# Zones on the extrados, deg (MODEL.md finding 1: peaks at 30-40, 100-110, 170-180 deg; the
+# Zones on the extrados, deg (docs/model.md finding 1: peaks at 30-40, 100-110, 170-180 deg; the
 # ranges are wide enough to hold each peak's flanks and its shift with gas velocity).
 DEFAULT_ZONES = ((20.0, 60.0), (80.0, 130.0), (150.0, 180.0))
 DEFAULT_ANGLE_BIN_DEG = 5.0

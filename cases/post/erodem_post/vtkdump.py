@@ -1,8 +1,8 @@
 """Per-triangle wear from a LIGGGHTS `dump mesh/gran/VTK` file (legacy VTK POLYDATA, CELL_DATA).
 
 For comparing other wear fields on the same bins, e.g. LIGGGHTS' built-in `wear finnie` (field
-`wear`: per triangle sum of E dt / area, a depth in m when k_finnie is in 1/Pa; see
-../shared/research/liggghts_hooks.md 1.5) against SIEM. The dump holds no time, so the
+`wear`: per triangle sum of E dt / area, a depth in m when k_finnie is in 1/Pa, as LIGGGHTS'
+MeshModuleStress accumulates it) against SIEM. The dump holds no time, so the
 accumulation window is given by the caller. The field is read as
     kind "depth":  W = value * area   (m, e.g. finnie `wear`)
     kind "volume": W = value          (m3, e.g. `siem_volume`)

@@ -4,7 +4,7 @@ File format (docs/post.md): `#` comment lines, among them `# key = value` lines 
 window_start_s and window_end_s (the accumulation window, s); flow_pressure_Pa, k,
 wall_density_kg_m3, time and the mesh id are read when present. Then the header row
     tri,cx_m,cy_m,cz_m,nx,ny,nz,area_m2,E_shear_J,W_m3,impacts,rate_m_s,mass_rate_kg_m2_s
-and one row per triangle; W_m3 is the removed volume W = E_shear / (k p) (MODEL.md eq. 27-28).
+and one row per triangle; W_m3 is the removed volume W = E_shear / (k p) (docs/model.md eq. 27-28).
 
 Several files of one run are joined by `assemble`: files of one window but different meshes are
 parts of the wall (concatenated); files of one mesh at several windows are sub-windows, either

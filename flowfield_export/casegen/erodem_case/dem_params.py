@@ -1,7 +1,7 @@
 """Parameters of the dem stage: [particles] and [dem] of case.toml (docs/erodem_case.md).
 
 Plain tuples (key, kind, default, units, allowed, check, help) so that params.py can append them
-to its table without an import cycle. Defaults are the paper's Table 1 (MODEL.md) except where the
+to its table without an import cycle. Defaults are the paper's Table 1 (docs/model.md) except where the
 paper is silent (friction, flow pressure, time step, skin) or where the default is a short run
 (fill_time, wear_time: the paper uses 1 s + 10 s, which takes days on 2 cores).
 """

@@ -1,6 +1,6 @@
 """Independent reference for the fix wear/siem tests: one sphere on the plane wall z = 0.
 
-Integrates the contact law of MODEL.md eqs. 6-9 (Cundall & Strack linear spring-dashpot with a
+Integrates the contact law of docs/model.md eqs. 6-9 (Cundall & Strack linear spring-dashpot with a
 Coulomb-limited tangential spring), i.e. what `fix wall/gran model hooke/stiffness tangential
 history` implements, at a step much finer than the LIGGGHTS run, and accumulates the SIEM energy of
 eq. 28 with the sign convention of docs/fix_wear_siem.md:
