@@ -4,7 +4,8 @@
 # on 1 and 2 MPI ranks, and the cost the fix adds to a step.
 #   benchmarks/cfd_frozen/bench_ubend.sh [RUN_DIR] [--particles N] [--steps M] [--repeat R]
 #       [--every "1 10"] [--ranks "1 2"]     (ERODEM=path picks another erodem binary)
-# RUN_DIR: a solved case with geometry/ and field.h5 (default /work/runs/ubend-default; only read).
+# RUN_DIR: a solved case with geometry/ and field.h5 (only read). Default: ERODEM_SOLVED_RUN, else
+# build/runs/ubend-default, made first if missing (tests/support/make_solved_run.sh, as ctest -L slow).
 # Walls, contacts, time step and skin are the dem stage's (make_ubend_bench.py says which).
 # Two clocks: LIGGGHTS' "Loop time" (wall) of the M timed steps, and CPU time (user + sys of all
 # ranks: perf stat task-clock of mpirun and its children) of a run with M timed steps minus one
@@ -15,7 +16,7 @@ set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 here="$top/benchmarks/cfd_frozen"
 erodem=${ERODEM:-$top/build/bin/erodem}
-run_dir=/work/runs/ubend-default
+run_dir=
 particles=3000 steps=6000 repeat=3 everies="1 10" ranks="1 2"
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -29,6 +30,10 @@ while [ $# -gt 0 ]; do
     *) run_dir=$1; shift ;;
   esac
 done
+if [ -z "$run_dir" ]; then
+  run_dir=${ERODEM_SOLVED_RUN:-$top/build/runs/ubend-default}
+  bash "$top/tests/support/make_solved_run.sh" "$run_dir" "$top/build/bin/erodem-case" >&2
+fi
 for f in geometry/wall.stl geometry/bend.json field.h5 case.toml; do
   [ -f "$run_dir/$f" ] || { echo "bench_ubend.sh: $run_dir/$f not found (need a solved case)" >&2; exit 1; }
 done

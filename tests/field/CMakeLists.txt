@@ -27,10 +27,13 @@ gtest_discover_tests(erodem_field_tests
   PROPERTIES LABELS fast FIXTURES_REQUIRED field_bend90
              ENVIRONMENT "WM_PROJECT_DIR=/usr/share/openfoam")
 
-# Slow: needs a solved run (default /work/runs/ubend-default, or ERODEM_SOLVED_RUN) and runs
-# OpenFOAM's postProcess on a copy of it.
+# Slow: needs a solved run (ERODEM_SOLVED_RUN, or the one the fixture slow.solved_ubend makes,
+# tests/CMakeLists.txt) and runs OpenFOAM's postProcess on a copy of it.
 add_executable(erodem_field_slow_tests test_openfoam_sampling.cpp)
+target_include_directories(erodem_field_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_link_libraries(erodem_field_slow_tests PRIVATE erodem_field GTest::gtest_main)
-target_compile_definitions(erodem_field_slow_tests PRIVATE ERODEM_BEND90_DIR="${BEND90_DIR}")
+target_compile_definitions(erodem_field_slow_tests PRIVATE ERODEM_BEND90_DIR="${BEND90_DIR}"
+  ERODEM_DEFAULT_SOLVED_RUN="${ERODEM_DEFAULT_SOLVED_RUN}")
 gtest_discover_tests(erodem_field_slow_tests
-  PROPERTIES LABELS slow ENVIRONMENT "WM_PROJECT_DIR=/usr/share/openfoam")
+  PROPERTIES LABELS slow FIXTURES_REQUIRED solved_ubend
+             ENVIRONMENT "WM_PROJECT_DIR=/usr/share/openfoam")

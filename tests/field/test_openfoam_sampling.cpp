@@ -2,8 +2,8 @@
 // of the solved default U-bend, U interpolated by FrozenField agrees with OpenFOAM's own sampling
 // (postProcess, `sets` function object, cloud of points, interpolationScheme cellPoint) within
 // 0.5 % of the bulk velocity. OpenFOAM is the independent reference here.
-// Needs a run made by `erodem-case run` (RUN/foam = the OpenFOAM case, RUN/field.h5): set
-// ERODEM_SOLVED_RUN, default /work/runs/ubend-default.
+// Needs a run made by `erodem-case run` (RUN/foam = the OpenFOAM case, RUN/field.h5):
+// ERODEM_SOLVED_RUN, or the one the slow label's fixture makes (tests/support/solved_run.h).
 // Excluded from the 0.5 % bound, and reported separately: samples in cells that touch a rim point
 // (a mesh point on both the wall and the inlet or outlet). Its value is a convention: VTK's
 // cell-to-point averages the wall's no-slip 0 with the open patch's value, OpenFOAM's
@@ -24,6 +24,8 @@
 #include "field_data.h"
 #include "frozen_field.h"
 #include "tet_field.h"
+#include "require.h"
+#include "solved_run.h"
 #include "test_support.h"
 
 namespace erodem::field {
@@ -34,10 +36,9 @@ constexpr int kPoints = 1000;
 constexpr double kAgreement = 0.005; // of the bulk velocity (issue 2)
 
 TEST(OpenFOAMSampling, CellPointAgreesWithinHalfAPercentOfBulk) {
-  const char* env = std::getenv("ERODEM_SOLVED_RUN");
-  const std::string run = env ? env : "/work/runs/ubend-default";
-  if (!fs::exists(run + "/field.h5") || !fs::is_directory(run + "/foam"))
-    GTEST_SKIP() << "no solved run at " << run << " (erodem-case run it, or set ERODEM_SOLVED_RUN)";
+  const std::string run = erodem::test::solved_run();
+  ERODEM_REQUIRE(fs::exists(run + "/field.h5") && fs::is_directory(run + "/foam"),
+                 "no solved run at " << run << " (ctest -L slow makes it, or set ERODEM_SOLVED_RUN)");
   const FieldData data = read_field_h5(run + "/field.h5");
   const auto field = FrozenField::load(run + "/field.h5");
   std::ostringstream tname;

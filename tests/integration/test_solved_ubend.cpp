@@ -22,6 +22,8 @@
 
 #include "field_data.h"
 #include "frozen_field.h"
+#include "require.h"
+#include "solved_run.h"
 #include "tet_field.h"
 
 namespace erodem::field {
@@ -29,11 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::string solved_run() {
-  const char* env = std::getenv("ERODEM_SOLVED_RUN");
-  return env ? env : "/work/runs/ubend-default";
-}
 
 // `key = number` from the [section] of the case's case.toml (the few keys this test needs).
 double case_value(const std::string& run, const std::string& section, const std::string& key) {
@@ -114,12 +111,11 @@ double patch_area(const FieldMesh& m, const std::string& patch) {
 class SolvedUBend : public ::testing::Test {
  protected:
   void SetUp() override {
-    run_ = solved_run();
-    if (!fs::exists(run_ + "/field.h5") || !fs::exists(run_ + "/case.toml"))
-      GTEST_SKIP() << "no solved run at " << run_ << " (./scripts/run_default_case.sh, or set "
-                   << "ERODEM_SOLVED_RUN)";
-    if (case_value(run_, "geometry", "bend_angle") != 180.0)
-      GTEST_SKIP() << run_ << " is not a U-bend";
+    run_ = erodem::test::solved_run();
+    ERODEM_REQUIRE(fs::exists(run_ + "/field.h5") && fs::exists(run_ + "/case.toml"),
+                   "no solved run at " << run_ << " (ctest -L slow makes it, or set "
+                   << "ERODEM_SOLVED_RUN)");
+    ASSERT_EQ(case_value(run_, "geometry", "bend_angle"), 180.0) << run_ << " is not a U-bend";
     field_ = FrozenField::load(run_ + "/field.h5");
     d_ = case_value(run_, "geometry", "diameter");
     big_r_ = d_ * case_value(run_, "geometry", "r_over_d");
