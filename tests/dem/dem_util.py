@@ -61,6 +61,13 @@ def contact_block(case_dir):
     return v, dt_line, "\n".join(lines[a:b + 1])
 
 
+def params_of(case_dir):
+    """The case values of case_dir/case.toml (erodem-case's own reader)."""
+    sys.path.insert(0, os.environ.get("ERODEM_CASEGEN_DIR", ""))
+    from erodem_case import params
+    return params.load_case(os.path.join(case_dir, "case.toml"))
+
+
 def new_tmp(prefix):
     return tempfile.mkdtemp(prefix=prefix)
 

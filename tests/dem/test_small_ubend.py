@@ -5,15 +5,21 @@ SIMPLE iterations; 500 um sand (contact time and so the time step 5.9x those of 
 20 m/s into 30.48 m/s air, 0.05 s of feeding + wear. The path through the pipe is
 0.1 + pi 1.5 D + 0.1 = 0.39 m; the bend slows the particles to 5-10 m/s (seen in a particle
 dump at 15 m/s feed: none had left after 0.03 s), so the first ones leave after ~0.03-0.04 s. Checks: particles leave (mass out > 0), the balance
-inserted = in flight + out + lost holds exactly with lost = 0, the inserted mass equals the mass
-flow times the run time within one insertion batch, wear lands in the bend and the post stage
-writes its outputs; a second run resumes nothing (up to date).
+inserted = in flight + out + lost of four counts the run makes independently (fix insert/stream,
+count(all), fix massflow/mesh at the outlet and on a closed box just inside the simulation box)
+holds exactly with lost = 0, the inserted mass equals the mass flow times the run time within
+one insertion batch, wear lands in the bend and the post stage writes its outputs; a second run
+resumes nothing (up to date). The lost count is shown to count: the same in.dem with a hole cut
+in the bend's outer wall loses particles, and they are counted (lost > 0, balance still exact).
 """
 import glob
 import json
 import os
+import re
 import sys
 import unittest
+
+import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
 import dem_util as du  # noqa: E402
@@ -61,8 +67,11 @@ class SmallUBend(unittest.TestCase):
         print(f"inserted {n_in} = in flight {n_fl} + out {n_out} + lost {n_lost}")
         self.assertGreater(n_out, 0, "no particle crossed the bend and left")
         self.assertGreater(b["out_through_outlet"]["mass_kg"], 0.0)
+        # four counts made independently in the run (inserted by fix insert/stream, in flight
+        # by count(all), out and lost by two fix massflow/mesh), so the balance can fail
         self.assertEqual(n_lost, 0)
         self.assertEqual(n_in, n_fl + n_out + n_lost)
+        self.assertEqual(b["unaccounted"], 0)
         self.assertTrue(b["balanced"])
         # out mass = particles x particle mass (LIGGGHTS' own mass sum vs count)
         self.assertAlmostEqual(b["out_through_outlet"]["mass_kg"] / (n_out * b["particle_mass_kg"]),
@@ -71,6 +80,59 @@ class SmallUBend(unittest.TestCase):
         # batch hold 2 particles when 1e-4 s of feed holds fewer: 500 um here)
         m = b["particle_mass_kg"]
         self.assertLess(abs(b["inserted"]["mass_kg"] - MASS_FLOW * RUN_TIME), 4 * m)
+
+    def test_lost_particles_are_counted(self):
+        # The stage's own in.dem on a copy of the case whose wall has a hole where the 500 um
+        # particles hit the bend (outer half, 20-160 deg): particles escape through it into the
+        # box and must be counted as lost, so that the four counts still balance.
+        self.assertEqual(self.rc, 0, self.out[-3000:])
+        holed = os.path.join(self.tmp, "holed")
+        for sub in ("geometry", "dem"):
+            os.makedirs(os.path.join(holed, sub), exist_ok=True)
+        for f in ("inlet.stl", "outlet.stl", "bend.json"):
+            du.shutil.copy(os.path.join(self.case, "geometry", f), os.path.join(holed, "geometry"))
+        du.shutil.copy(os.path.join(self.case, "field.h5"), holed)
+        du.shutil.copy(os.path.join(self.case, "dem", "box_faces.stl"), os.path.join(holed, "dem"))
+        with open(os.path.join(self.case, "geometry", "bend.json"), encoding="utf-8") as f:
+            bend = json.load(f)
+        normals, tris = du.read_stl(os.path.join(self.case, "geometry", "wall.stl"))
+        q = tris.mean(axis=1) - np.array(bend["centre"])
+        t0, r0, n = (np.array(bend[k]) for k in ("start_tangent", "start_radial", "plane_normal"))
+        theta = np.degrees(np.arctan2(q @ t0, q @ r0)) % 360.0
+        rho = np.linalg.norm(q - np.outer(q @ n, n), axis=1)
+        hole = (theta > 20.0) & (theta < 160.0) & (rho > bend["bend_radius"])
+        self.assertGreater(hole.sum(), 10)
+        with open(os.path.join(holed, "geometry", "wall.stl"), "w", encoding="utf-8") as f:
+            f.write("solid wall\n")
+            for nv, tv in zip(normals[~hole], tris[~hole]):
+                f.write("facet normal %r %r %r\n outer loop\n" % tuple(nv))
+                f.write("".join("  vertex %r %r %r\n" % tuple(p) for p in tv))
+                f.write(" endloop\nendfacet\n")
+            f.write("endsolid wall\n")
+        with open(os.path.join(self.case, "dem", "in.dem"), encoding="utf-8") as f:
+            script = f.read()
+        # to 0.03 s: the particles have met the bend
+        steps = int(re.search(r"^run (\d+) upto$", script, re.M).group(1))
+        script = re.sub(r"^run \d+ upto$", f"run {int(0.6 * steps)} upto", script, flags=re.M)
+        os.makedirs(os.path.join(holed, "dem", "restart"), exist_ok=True)
+        with open(os.path.join(holed, "dem", "in.holed"), "w", encoding="utf-8") as f:
+            f.write(script)
+        rc, out = du.run(["mpirun", "-np", "2", os.path.join(du.bin_dir(), "erodem"), "-in",
+                          "in.holed", "-log", "log.holed", "-echo", "none"],
+                         cwd=os.path.join(holed, "dem"))
+        self.assertEqual(rc, 0, out[-3000:])
+        values = du.params_of(self.case)
+        from erodem_case import dem_script, stage_dem
+        raw = stage_dem.parse_mass_balance(os.path.join(holed, "dem", "log.holed"))
+        b = stage_dem.mass_balance(raw, dem_script.contact_settings(values)["mass"])
+        print("holed wall: inserted {} = in flight {} + out {} + lost {}".format(
+            b["inserted"]["particles"], b["in_flight"]["particles"],
+            b["out_through_outlet"]["particles"], b["lost"]["particles"]))
+        self.assertGreater(b["lost"]["particles"], 0, "no particle escaped through the hole")
+        self.assertEqual(b["unaccounted"], 0)
+        self.assertTrue(b["balanced"])
+        self.assertAlmostEqual(b["lost"]["mass_kg"] / (b["lost"]["particles"] * b["particle_mass_kg"]),
+                               1.0, delta=1e-9)
 
     def test_post_outputs_and_wear_in_the_bend(self):
         self.assertEqual(self.rc, 0, self.out[-3000:])

@@ -97,6 +97,59 @@ def restart_name(step):
     return f"dem_{step}.restart"
 
 
+# --- the box and the closed surface that counts what leaves it elsewhere than the outlet ------
+
+BOX_FACES_STL = "box_faces.stl"   # under DIR/dem, written by the stage (box_faces_stl)
+
+
+def box_extent(v, bounds):
+    """(lo, hi) of the simulation box [m]: the STLs' bounds padded by skin + insertion
+    extrusion + 5 mm (the insertion volume lies outside the inlet face)."""
+    pad = v["dem.skin"] + insertion_extrusion(v) + 0.005
+    return [x - pad for x in bounds[0]], [x + pad for x in bounds[1]]
+
+
+def box_face_inset(v):
+    """Distance [m] of the counting surface inside the box faces: more than a skin, so that a
+    particle marked on crossing it is deleted (at the next neighbour build, within half a skin
+    of travel) before it can reach the box face, where LIGGGHTS would drop it uncounted."""
+    return v["dem.skin"] + 0.0025
+
+
+def box_centre(v, bounds):
+    lo, hi = box_extent(v, bounds)
+    return [0.5 * (a + b) for a, b in zip(lo, hi)]
+
+
+def box_faces_stl(v, bounds):
+    """ASCII STL of the closed box inset from the simulation box by box_face_inset: 12
+    triangles, normals outward. Whatever leaves the box crosses it."""
+    lo, hi = box_extent(v, bounds)
+    d = box_face_inset(v)
+    a, b = [x + d for x in lo], [x - d for x in hi]
+    lines = ["solid box_faces"]
+    for axis in range(3):
+        u, w = (axis + 1) % 3, (axis + 2) % 3
+        for side in (0, 1):
+            corners = []
+            # counter-clockwise seen from outside on the hi side, reversed on the lo side
+            order = ((0, 0), (1, 0), (1, 1), (0, 1)) if side else ((0, 0), (0, 1), (1, 1), (1, 0))
+            for iu, iw in order:
+                p = [0.0, 0.0, 0.0]
+                p[axis] = (a, b)[side][axis]
+                p[u], p[w] = (a, b)[iu][u], (a, b)[iw][w]
+                corners.append(p)
+            n = [0.0, 0.0, 0.0]
+            n[axis] = 1.0 if side else -1.0
+            for t in ((corners[0], corners[1], corners[2]), (corners[0], corners[2], corners[3])):
+                lines.append("  facet normal " + " ".join(_g(x) for x in n))
+                lines.append("    outer loop")
+                lines += ["      vertex " + " ".join(repr(float(x)) for x in q) for q in t]
+                lines += ["    endloop", "  endfacet"]
+    lines.append("endsolid box_faces")
+    return "\n".join(lines) + "\n"
+
+
 # --- the script ---------------------------------------------------------------------------
 
 def build(v, bend, bounds, resume_step=None):
@@ -121,9 +174,7 @@ def build(v, bend, bounds, resume_step=None):
         restart_every = max(1, int(round(restart_every / every))) * every
     extrude = insertion_extrusion(v)
     mass_total = v["particles.mass_flow"] * (t_fill + t_wear)
-    pad = v["dem.skin"] + extrude + 0.005
-    lo = [x - pad for x in bounds[0]]
-    hi = [x + pad for x in bounds[1]]
+    lo, hi = box_extent(v, bounds)
     g = v["geometry.gravity"]
     g_mag = math.sqrt(sum(x * x for x in g))
     g_dir = [x / g_mag for x in g] if g_mag > 0 else [0.0, 0.0, -1.0]
@@ -226,20 +277,30 @@ def build(v, bend, bounds, resume_step=None):
     add(f"    insertion_face inface extrude_length {_g(extrude)}")
     add(f"fix out all massflow/mesh mesh outface vec_side {' '.join(_g(x) for x in n_out)} "
         "count once delete_atoms yes")
+    add("# lost: particles leaving elsewhere (back out of the inlet, through the wall) are counted")
+    add(f"# and deleted on a closed box {_g(box_face_inset(v))} m inside the simulation box, before")
+    add("# LIGGGHTS would drop them uncounted at its faces (point_at_outlet = the box centre:")
+    add("# a particle is counted when it crosses the surface away from it)")
+    add(f"fix box all mesh/surface file {BOX_FACES_STL} type {WALL_TYPE}")
+    add(f"fix lost all massflow/mesh mesh box point_at_outlet "
+        f"{' '.join(_g(x) for x in box_centre(v, bounds))} inside_out count once delete_atoms yes")
     add("")
     add("# ---- progress: simulated time, particles in flight, mass in / out, time left ----")
+    add("# in flight counts the atoms present (count(all)); inserted, out and lost are the fixes'")
+    add("# own counts: inserted = in flight + out + lost is a balance of four independent counts")
     add("variable t        equal time")
-    add("variable inflight equal atoms")
+    add("variable inflight equal count(all)")
     add("variable n_in     equal f_ins[1]")
     add("variable m_in     equal f_ins[2]")
     add("variable n_out    equal f_out[6]")
     add("variable m_out    equal f_out[5]")
-    add("variable n_lost   equal v_n_in-v_inflight-v_n_out")
+    add("variable n_lost   equal f_lost[6]")
+    add("variable m_lost   equal f_lost[5]")
     add("variable E_shear  equal f_wear[1]")
     thermo = "step v_t v_inflight v_m_in v_m_out v_n_lost v_E_shear cpu cpuremain"
     add(f"thermo_style custom {thermo}")
     add(f"thermo {thermo_every}")
-    add("thermo_modify lost ignore norm no   # particles leaving the box are counted as lost")
+    add("thermo_modify lost ignore norm no   # deletions by massflow/mesh are not losses; lost is counted above")
     add("")
     add("# ---- output: wall VTK with wear fields, restart files, optional particle dump ----")
     add(f"dump dmesh all mesh/gran/VTK {out_every} wall_*.vtk siem_energy siem_volume "
@@ -256,8 +317,8 @@ def build(v, bend, bounds, resume_step=None):
             "particles_*.txt id x y z vx vy vz radius")
     add(f"run {total_steps} upto")
     add("")
-    add("# ---- mass balance: inserted = in flight + out through the outlet + lost ----")
+    add("# ---- mass balance: inserted = in flight + out through the outlet + lost (counted) ----")
     add('print "MASS_BALANCE inserted_n ${n_in} inserted_kg ${m_in} inflight_n ${inflight} '
-        'out_n ${n_out} out_kg ${m_out} lost_n ${n_lost} time_s ${t}"')
+        'out_n ${n_out} out_kg ${m_out} lost_n ${n_lost} lost_kg ${m_lost} time_s ${t}"')
     add("write_restart restart/dem_final.restart")
     return "\n".join(L) + "\n"

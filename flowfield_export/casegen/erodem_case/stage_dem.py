@@ -98,6 +98,30 @@ def parse_mass_balance(log_path):
     return raw
 
 
+def mass_balance(raw, m):
+    """dem/mass_balance.json from the MASS_BALANCE line: four counts made independently in
+    the run (inserted: fix insert/stream; in flight: count(all) of the atoms present; out: fix
+    massflow/mesh on the outlet; lost: fix massflow/mesh on a closed box just inside the
+    simulation box), and whether
+    inserted = in flight + out + lost holds. m: mass of one particle [kg]."""
+    n = {k: int(round(raw[k])) for k in ("inserted_n", "inflight_n", "out_n", "lost_n")}
+    unaccounted = n["inserted_n"] - n["inflight_n"] - n["out_n"] - n["lost_n"]
+    return {
+        "units": {"mass": "kg", "time": "s"},
+        "time_s": raw["time_s"],
+        "particle_mass_kg": m,
+        "inserted": {"particles": n["inserted_n"], "mass_kg": raw["inserted_kg"]},
+        "in_flight": {"particles": n["inflight_n"], "mass_kg": n["inflight_n"] * m},
+        "out_through_outlet": {"particles": n["out_n"], "mass_kg": raw["out_kg"]},
+        "lost": {"particles": n["lost_n"], "mass_kg": raw["lost_kg"],
+                 "meaning": "counted and deleted on a closed surface just inside the "
+                            "simulation box: left other than through the outlet (back out of "
+                            "the inlet, through the wall); 0 expected"},
+        "unaccounted": unaccounted,
+        "balanced": unaccounted == 0,
+    }
+
+
 def thermo_rows(log_path):
     """(t, in flight, m_in, m_out) of every progress line of the dem log (numpy-free)."""
     rows = []
@@ -174,6 +198,10 @@ def run(case_dir, v, options, printer):
     bounds = dem_script.stl_bounds(stls)
     dem_dir = os.path.join(case_dir, "dem")
     os.makedirs(os.path.join(dem_dir, RESTART_DIR), exist_ok=True)
+    # the surface that counts particles leaving the box elsewhere than the outlet (the same
+    # for a fresh and a resumed run: its fix takes its counts back from the restart file)
+    with open(os.path.join(dem_dir, dem_script.BOX_FACES_STL), "w", encoding="utf-8") as f:
+        f.write(dem_script.box_faces_stl(v, bounds))
 
     c = dem_script.contact_settings(v)
     script = dem_script.build(v, bend, bounds)
@@ -217,28 +245,19 @@ def run(case_dir, v, options, printer):
 
     drop_files_before_window(dem_dir)
     raw = parse_mass_balance(os.path.join(dem_dir, "log.dem"))
-    m = c["mass"]
-    n_in, n_fl, n_out = (int(round(raw[k])) for k in ("inserted_n", "inflight_n", "out_n"))
-    n_lost = n_in - n_fl - n_out
-    balance = {
-        "units": {"mass": "kg", "time": "s"},
-        "time_s": raw["time_s"],
-        "particle_mass_kg": m,
-        "inserted": {"particles": n_in, "mass_kg": raw["inserted_kg"]},
-        "in_flight": {"particles": n_fl, "mass_kg": n_fl * m},
-        "out_through_outlet": {"particles": n_out, "mass_kg": raw["out_kg"]},
-        "lost": {"particles": n_lost, "mass_kg": n_lost * m,
-                 "meaning": "left the simulation box other than through the outlet "
-                            "(thermo_modify lost ignore); 0 expected"},
-        "balanced": n_lost == 0,
-    }
+    balance = mass_balance(raw, c["mass"])
     with open(os.path.join(dem_dir, "mass_balance.json"), "w", encoding="utf-8") as f:
         json.dump(balance, f, indent=2)
         f.write("\n")
+    n_in, n_fl = balance["inserted"]["particles"], balance["in_flight"]["particles"]
+    n_out, n_lost = balance["out_through_outlet"]["particles"], balance["lost"]["particles"]
     printer(f"  mass balance at t = {raw['time_s']:.4g} s: inserted {n_in} ({raw['inserted_kg']:.4e} kg)"
             f" = in flight {n_fl} + out {n_out} ({raw['out_kg']:.4e} kg) + lost {n_lost}")
     if n_lost:
         printer(f"  WARNING: {n_lost} particle(s) lost (left the box elsewhere than the outlet)")
+    if balance["unaccounted"]:
+        printer(f"  WARNING: the counts do not balance: {balance['unaccounted']} particle(s) "
+                "unaccounted for (inserted - in flight - out - lost)")
     flow = window_flow(earlier_rows + thermo_rows(os.path.join(dem_dir, "log.dem")),
                        steps["fill_steps"] * c["dt"])
     if flow.get("out_over_fed") is not None:
