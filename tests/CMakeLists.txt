@@ -19,3 +19,4 @@ add_subdirectory(post)
 add_subdirectory(integration)
 add_subdirectory(dem)
 add_subdirectory(workflow)
+add_subdirectory(regression)  # change detectors beside the independent tests
