@@ -22,6 +22,10 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # The Debian system interpreter sees Debian's python3-* packages; a python3 earlier on PATH may not.
 set(ERODEM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter for erodem's scripts")
+# The two Python package roots: cases/ (erodem: case tool, post-processing, report) and
+# flowfield_export/ (erodem_gas: the gas side). The command wrappers (cases/python-command.in)
+# and the Python tests' ctest registrations put them on PYTHONPATH; no script edits sys.path.
+set(ERODEM_PYTHONPATH "${PROJECT_SOURCE_DIR}/cases:${PROJECT_SOURCE_DIR}/flowfield_export")
 
 # --- dependencies (all from Debian packages; scripts/install-deps.sh installs them) ---------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -53,6 +57,6 @@ include(GoogleTest)
 add_subdirectory(coupling)
 add_subdirectory(flowfield_export)
 add_subdirectory(liggghts_plugins)
-add_subdirectory(cases/post)
+add_subdirectory(cases)
 add_subdirectory(tests)
 add_subdirectory(benchmarks)

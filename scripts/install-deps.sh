@@ -13,7 +13,7 @@ packages=(
   libvtk9-dev                       # vtkOpenFOAMReader for foam2h5
   libgtest-dev                      # unit tests
   python3 python3-numpy python3-matplotlib python3-h5py  # scripts (system interpreter)
-  python3-vtk9                      # post-processing: LIGGGHTS VTK mesh dumps (cases/post)
+  python3-vtk9                      # post-processing: LIGGGHTS VTK mesh dumps (erodem.post)
   snakemake                         # batch studies
 )
 

@@ -31,10 +31,12 @@ while [ $# -gt 0 ]; do
 done
 [ "${ERODEM_NO_BUILD:-0}" = 1 ] || bash "$top/scripts/build.sh" >/dev/null
 source "$top/scripts/env.sh"
+# the Snakefile imports erodem.case.study: the two package roots, as in the build/bin wrappers
+export PYTHONPATH="$top/cases:$top/flowfield_export${PYTHONPATH:+:$PYTHONPATH}"
 if [ -z "$out" ]; then
-  name=$(PYTHONPATH="$top/flowfield_export/casegen" /usr/bin/python3 -c \
+  name=$(/usr/bin/python3 -c \
     'import sys
-from erodem_case.study import expand, CaseError
+from erodem.case.study import expand, CaseError
 try:
     print(expand(sys.argv[1], sys.argv[2])["name"])
 except CaseError as e:

@@ -41,7 +41,7 @@ trap 'rm -rf "$work"' EXIT
 echo "machine      $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(. /etc/os-release && echo "$PRETTY_NAME")"
 echo "load average $(cut -d' ' -f1-3 /proc/loadavg) (start)"
 echo "case         $run_dir"
-setup=$(/usr/bin/python3 "$here/make_ubend_bench.py" "$run_dir" "$work" --particles "$particles" --every $everies)
+setup=$(PYTHONPATH="$top/cases:$top/flowfield_export" /usr/bin/python3 "$here/make_ubend_bench.py" "$run_dir" "$work" --particles "$particles" --every $everies)
 echo "setup        $setup"
 echo "timed steps  $steps per run (after 200 warm-up steps), best of $repeat"
 

@@ -10,7 +10,7 @@ read. OUT_DIR receives
                    the wall and 3 diameters from each other), each moving with the bulk gas speed
                    along the local pipe axis;
   in.nogas, in.gasN LIGGGHTS inputs that differ only in the `fix cfd/frozen ... every N` line.
-Walls, contacts, time step and neighbour skin are the dem stage's (erodem_case/dem_script.py,
+Walls, contacts, time step and neighbour skin are the dem stage's (erodem/case/dem_script.py,
 defaults of dem_params.py): hooke/stiffness with k_n, k_t, gamman from the restitution, mesh walls
 from wall.stl, particle removal through the outlet (massflow/mesh), gravity. No insertion (the
 population is pre-inserted) and no wear fix, so the step without gas forces is the cheapest one
@@ -22,13 +22,12 @@ import argparse
 import json
 import math
 import os
-import sys
 
 import numpy as np
 
+from erodem.case import dem_params, dem_script  # the dem stage's own figures (PYTHONPATH: cases/)
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "flowfield_export", "casegen"))
-from erodem_case import dem_params, dem_script  # noqa: E402  (the dem stage's own figures)
 
 
 def stage_defaults(case_toml):

@@ -5,7 +5,8 @@ Reads a dem stage run made with `dem.finnie > 0`: the SIEM wear CSV of the windo
 VTK dumps at the window's ends (Finnie's `wear` accumulates from t = 0, so the window is their
 difference), writes the Finnie window as a wear CSV, and plots both extrados curves normalised
 (the two laws have different units and constants: compare where, not how much) with
-erodem-compare. Usage: siem_vs_finnie.py CASE_DIR OUT_DIR
+erodem-compare. Usage (from the repository, which holds the package roots cases/ and
+flowfield_export/): PYTHONPATH=cases:flowfield_export cases/ubend/siem_vs_finnie.py CASE_DIR OUT_DIR
 """
 import glob
 import os
@@ -15,9 +16,8 @@ import sys
 import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "post"))
-from erodem_post.vtkdump import read_vtk_dump  # noqa: E402
-from erodem_post.wearfile import read_wear_csv  # noqa: E402
+from erodem.post.vtkdump import read_vtk_dump
+from erodem.post.wearfile import read_wear_csv
 
 
 def step_of(path):

@@ -5,17 +5,14 @@ import math
 import os
 import re
 import shutil
-import sys
 import unittest
 
 import numpy as np
 
 from casegen_util import TEMPLATES, foam_header_count, new_case, read_text, read_toml, run_cli
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "flowfield_export",
-                                "casegen"))
-from erodem_case.geometry import Bend  # noqa: E402  (analytic pipe surface)
-from erodem_case.polymesh import PolyMesh, read_stl_vertices  # noqa: E402
+from erodem_gas.bend import Bend  # (analytic pipe surface)
+from erodem_gas.polymesh import PolyMesh, read_stl_vertices
 
 COARSE = "mesh.scale=0.35"
 # blockMesh places face-interior points by interpolating the (exact) arc edges; on the bend this

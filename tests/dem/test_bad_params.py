@@ -2,16 +2,13 @@
 is allowed (erodem-case new --set, case.toml, and the stage's cross-checks)."""
 import os
 import shutil
-import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.dirname(__file__))
-import dem_util as du  # noqa: E402
+import dem_util as du
 
-sys.path.insert(0, os.environ.get("ERODEM_CASEGEN_DIR", ""))
-from erodem_case import params, stage_dem  # noqa: E402
-from erodem_case.params import CaseError  # noqa: E402
+from erodem.case import params, stage_dem
+from erodem.case.params import CaseError
 
 
 class BadDemParams(unittest.TestCase):

@@ -17,13 +17,11 @@ was measured this way); the test asserts that, so the calibration is known to be
 """
 import math
 import os
-import sys
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import dem_util as du  # noqa: E402
+import dem_util as du
 
 KN = 2100.0            # N/m, paper Table 1
 E = 0.8                # -, paper Table 1

@@ -12,11 +12,9 @@ import json
 import os
 import re
 import shutil
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(__file__))
-import dem_util as du  # noqa: E402
+import dem_util as du
 
 def step_of(path):
     m = re.search(r"_(\d+)\.[a-z]+$", os.path.basename(path))

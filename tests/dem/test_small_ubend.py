@@ -12,11 +12,9 @@ writes its outputs; a second run resumes nothing (up to date).
 import glob
 import json
 import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(__file__))
-import dem_util as du  # noqa: E402
+import dem_util as du
 
 SETS = du.SMALL_UBEND_SETS + ["cfd.report_every=50", "dem.finnie=1e-9"]
 MASS_FLOW = 0.000208   # kg/s (template default, paper Table 1)
@@ -83,8 +81,7 @@ class SmallUBend(unittest.TestCase):
         # dem.finnie > 0 puts LIGGGHTS' own Finnie wear on the same wall: the last wall dump
         # carries its `wear` field next to SIEM's, both positive on the triangles that were hit.
         self.assertEqual(self.rc, 0, self.out[-3000:])
-        sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "cases", "post"))
-        from erodem_post.vtkdump import read_vtk_dump
+        from erodem.post.vtkdump import read_vtk_dump
         dumps = sorted(glob.glob(os.path.join(self.case, "dem", "wall_*.vtk")),
                        key=lambda p: int(os.path.basename(p)[5:-4]))
         self.assertTrue(dumps, "no wall dump")
@@ -105,10 +102,8 @@ class SmallUBend(unittest.TestCase):
         # A new particle size or wear window must keep the mesh and the gas solve (the study
         # shares one gas field per geometry and gas velocity); a new gas velocity redoes them.
         self.assertEqual(self.rc, 0, self.out[-3000:])
-        sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "flowfield_export",
-                                        "casegen"))
-        from erodem_case import stages
-        from erodem_case.params import load_case
+        from erodem.case import stages
+        from erodem.case.params import load_case
         values = load_case(os.path.join(self.case, "case.toml"))
         fresh = {s.name: stages.is_up_to_date(self.case, s, values) for s in stages.STAGES}
         self.assertEqual(set(fresh.values()), {True}, fresh)

@@ -13,11 +13,9 @@ import argparse
 import os
 import re
 import subprocess
-import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from liggghts_log import MPI_ENV  # noqa: E402
+from liggghts_log import MPI_ENV
 
 INPUT = """atom_style granular
 atom_modify map array

@@ -46,8 +46,7 @@ import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from liggghts_log import MPI_ENV, thermo  # noqa: E402
+from liggghts_log import MPI_ENV, thermo
 
 TOL = 0.005  # 0.5 %
 NEIGHBOR_SKIN = 2e-3  # m

@@ -1,6 +1,6 @@
 """Synthetic fixtures for the post-processing tests: a triangulated bend with legs, wear files.
 
-The wall is built from the bend description alone (not from erodem_post.geometry): a wall point
+The wall is built from the bend description alone (not from erodem.post.geometry): a wall point
 at bend angle theta and circumferential angle phi is
     c + R e(theta) + a (cos(phi) e(theta) + sin(phi) n),  e(theta) = cos(theta) e0 + sin(theta) t0,
 with a = D/2, and a leg point at axial position u is  s + u t0 + a (cos(phi) e0 + sin(phi) n)
@@ -133,7 +133,7 @@ def write_bend_json(path, bend):
 
 def make_wear(centroid, area, W, t0=1.0, t1=2.0, rho=2700.0):
     """An in-memory Wear (as read from a file) for binning tests."""
-    from erodem_post.wearfile import Wear
+    from erodem.post.wearfile import Wear
     n = len(area)
     return Wear(source="synthetic", mesh=np.full(n, "bend", dtype=object), tri=np.arange(n),
                 centroid=np.asarray(centroid, float), area=np.asarray(area, float),

@@ -8,16 +8,14 @@ geometry module under test.
 
 import math
 import os
-import sys
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import fixtures as fx  # noqa: E402
-from erodem_post import PostError  # noqa: E402
-from erodem_post.binning import bin_edges, profile  # noqa: E402
-from erodem_post.geometry import BendGeometry  # noqa: E402
+import fixtures as fx
+from erodem.post import PostError
+from erodem.post.binning import bin_edges, profile
+from erodem.post.geometry import BendGeometry
 
 RHO = 2700.0   # aluminium, docs/model.md Table 1
 T0, T1 = 1.0, 3.0
@@ -137,7 +135,7 @@ class BatchMeans(unittest.TestCase):
         r1, r2 = 1e-10, 3e-10
         w1 = fx.make_wear(c, a, r1 * a, 0.0, 1.0, RHO)
         w2 = fx.make_wear(c, a, r2 * a, 1.0, 2.0, RHO)
-        from erodem_post.wearfile import assemble
+        from erodem.post.wearfile import assemble
         total, subs = assemble([w1, w2])
         p = profile(total, bend, subs, bin_deg=6.0, leg_bin_m=0.1)   # leg cells are 0.1 m
         np.testing.assert_allclose(p.extrados.rate, 2e-10, rtol=1e-12)

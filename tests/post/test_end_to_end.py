@@ -16,14 +16,12 @@ import math
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-from erodem_post.post import post_case, read_csv_table  # noqa: E402
+from erodem.post.post import post_case, read_csv_table
 
 SPEED = 10.0          # m/s along +x
 T_HIT = 1.0e-3        # s, time of every first contact

@@ -6,15 +6,13 @@ Expected values are hand-computed from the definitions in docs/post.md (theta = 
 
 import math
 import os
-import sys
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import fixtures as fx  # noqa: E402
-from erodem_post import PostError  # noqa: E402
-from erodem_post.geometry import BEND, INLET, OUTLET, BendGeometry  # noqa: E402
+import fixtures as fx
+from erodem.post import PostError
+from erodem.post.geometry import BEND, INLET, OUTLET, BendGeometry
 
 R = 0.1     # bend radius, m
 A = 0.02    # pipe radius, m
@@ -125,14 +123,7 @@ class OtherFrames(unittest.TestCase):
         self.assertLess(np.max(np.abs(dphi)), 15.0)                           # cells 30 deg
 
     def test_agrees_with_erodem_case_bend_json(self):
-        casegen = os.environ.get("ERODEM_CASEGEN_DIR")
-        if not casegen or not os.path.isdir(casegen):
-            self.skipTest("ERODEM_CASEGEN_DIR not set (the ctest registration sets it)")
-        sys.path.insert(0, casegen)
-        try:
-            from erodem_case.geometry import Bend
-        except ImportError as e:
-            self.skipTest(f"erodem_case not importable: {e}")
+        from erodem_gas.bend import Bend
         cg = Bend(diameter=0.041, radius=0.041 * 3.25, angle_deg=180.0, inlet_length=0.82,
                   outlet_length=0.82, gravity=(0.0, 0.0, -9.81))
         b = BendGeometry.from_dict(cg.description(), source="erodem-case description")

@@ -10,18 +10,16 @@ import json
 import math
 import os
 import subprocess
-import sys
 import tempfile
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import fixtures as fx  # noqa: E402
-from erodem_post import PostError  # noqa: E402
-from erodem_post.compare import compare  # noqa: E402
-from erodem_post.post import post_case, post_files, read_csv_table  # noqa: E402
-from erodem_post.totals import totals  # noqa: E402
+import fixtures as fx
+from erodem.post import PostError
+from erodem.post.compare import compare
+from erodem.post.post import post_case, post_files, read_csv_table
+from erodem.post.totals import totals
 
 RHO = 2700.0
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -209,7 +207,7 @@ class Comparisons(unittest.TestCase):
             np.testing.assert_allclose(cols[f"u{u}_rate_sem_rel"], 0.2 * expect, rtol=1e-6)
 
     def test_compare_maps_hold_each_runs_map(self):
-        from erodem_post.compare import compare_maps
+        from erodem.post.compare import compare_maps
         d = self.cases[45.72][0]
         post_case(d)
         out = os.path.join(self.tmp.name, "maps")
@@ -229,7 +227,7 @@ class Comparisons(unittest.TestCase):
     def test_compare_rejects_different_bins(self):
         d = self.cases[30.48][0]
         with self.assertRaisesRegex(PostError, "bins differ"):
-            from erodem_post.runs import extrados_curve  # noqa: F401
+            from erodem.post.runs import extrados_curve  # noqa: F401
             post_case(d, out_dir=os.path.join(self.tmp.name, "p6"), bin_deg=6.0)
             compare([("a", [d]), ("b", [os.path.join(self.tmp.name, "p6", "wear_vs_angle.csv")])],
                     os.path.join(self.tmp.name, "cmp3"))

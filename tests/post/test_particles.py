@@ -3,17 +3,15 @@
 import math
 import os
 import subprocess
-import sys
 import tempfile
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import fixtures as fx  # noqa: E402
-from erodem_post import PostError  # noqa: E402
-from erodem_post.geometry import BendGeometry  # noqa: E402
-from erodem_post.particles import read_dump, sector_speed  # noqa: E402
+import fixtures as fx
+from erodem.post import PostError
+from erodem.post.geometry import BendGeometry
+from erodem.post.particles import read_dump, sector_speed
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REAL_DUMP = os.path.join(HERE, "fixtures", "liggghts_dump.20.txt")
@@ -103,7 +101,7 @@ class Sectors(unittest.TestCase):
                                 "--run", "test run", p, "--out", d], capture_output=True,
                                text=True, encoding="utf-8", timeout=120)
             self.assertEqual(r.returncode, 0, r.stderr)
-            from erodem_post.post import read_csv_table
+            from erodem.post.post import read_csv_table
             _, cols = read_csv_table(os.path.join(d, "sector_speed.csv"))
             np.testing.assert_allclose(cols["test_run_mean_speed_m_s"], cols["theta_mid_deg"] / 10)
             np.testing.assert_array_equal(cols["test_run_samples"], 1)

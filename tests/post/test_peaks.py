@@ -1,13 +1,11 @@
-"""Peak finder on synthetic binned curves with known peaks (rules in erodem_post/peaks.py)."""
+"""Peak finder on synthetic binned curves with known peaks (rules in erodem/post/peaks.py)."""
 
 import os
-import sys
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-from erodem_post.peaks import find_peaks, smooth121  # noqa: E402
+from erodem.post.peaks import find_peaks, smooth121
 
 MID = np.arange(60) * 3.0 + 1.5        # centres of 3-degree bins over a 180-degree bend
 BIN = 3.0

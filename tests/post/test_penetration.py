@@ -1,4 +1,4 @@
-"""erodem-penetration (cases/post/erodem_post/penetration.py) on a synthetic validation study:
+"""erodem-penetration (cases/erodem/post/penetration.py) on a synthetic validation study:
 the penetration per mass of sand is rate / mass flow of the run (hand division), its peak the
 bin of the largest value, and bad input gives a one-line error naming the problem."""
 import json
@@ -11,7 +11,7 @@ import unittest
 
 import numpy as np
 
-from erodem_post.post import read_csv_table, write_csv
+from erodem.post.post import read_csv_table, write_csv
 
 BIN = os.environ.get("ERODEM_BIN", "")
 
@@ -54,7 +54,7 @@ class Penetration(unittest.TestCase):
         theta = np.arange(0.0, 90.0, 3.0) + 1.5
         rate = 1e-9 * np.exp(-0.5 * ((theta - 46.5) / 8.0) ** 2)   # peak in the 45-48 bin
         write_study(self.tmp, [("a", 5e-5, rate), ("b", 2e-4, 2 * rate)])
-        from erodem_post.penetration import penetration_report
+        from erodem.post.penetration import penetration_report
         rows = penetration_report(self.tmp)
         self.assertEqual([r["peak_theta_deg"] for r in rows], [46.5, 46.5])
         self.assertAlmostEqual(rows[0]["peak_m_kg"], 1e-9 / 5e-5, delta=1e-18)   # 2e-5 m/kg

@@ -20,11 +20,10 @@ import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import report_fixtures as rf  # noqa: E402
-from erodem_post import PostError  # noqa: E402
-from erodem_post.post import post_case, read_csv_table  # noqa: E402
-from erodem_post.report import make_report, main  # noqa: E402
+import report_fixtures as rf
+from erodem.post import PostError
+from erodem.post.post import post_case, read_csv_table
+from erodem.post.report import make_report, main
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 MID = np.arange(60) * 3.0 + 1.5
@@ -95,17 +94,17 @@ def verdict_of(verdicts, k):
 
 
 class ZoneFinder(unittest.TestCase):
-    """erodem_post.report_zones on binned curves with known peaks (no files)."""
+    """erodem.post.report_zones on binned curves with known peaks (no files)."""
 
     def curve(self, y, sem=None, W=None, area=None):
-        from erodem_post.binning import Curve
+        from erodem.post.binning import Curve
         edges = np.arange(61) * 3.0
         area = np.ones(60) if area is None else area
         return Curve(edges=edges, area=area, count=np.ones(60), W=y * area if W is None else W,
                      impacts=np.zeros(60), rate=y, mass_rate=y * 2700, rate_sem=sem)
 
     def test_three_known_peaks(self):
-        from erodem_post.report_zones import zone_stats
+        from erodem.post.report_zones import zone_stats
         y = 1e-11 + rf.extrados_rate(MID, [(37.5, 3e-10, 6), (109.5, 2e-10, 8),
                                            (172.5, 1e-10, 4)], bg=0.0)
         zs = zone_stats(self.curve(y, sem=0.1 * y), duration=1.0, scale=2.0)
@@ -118,7 +117,7 @@ class ZoneFinder(unittest.TestCase):
     def test_shoulder_is_not_a_real_peak(self):
         # one broad peak at 70 deg: zone 1 (20-60) holds only its rising flank, largest at the
         # zone's last bin 58.5 deg; zone 2's maximum is its first bin (the falling flank)
-        from erodem_post.report_zones import zone_stats
+        from erodem.post.report_zones import zone_stats
         y = rf.extrados_rate(MID, [(70.5, 1e-9, 10)], bg=1e-12)
         zs = zone_stats(self.curve(y), duration=1.0)
         self.assertEqual(zs[0].peak_deg, 58.5)
@@ -128,7 +127,7 @@ class ZoneFinder(unittest.TestCase):
         self.assertTrue(np.isnan(zs[0].peak_sem))
 
     def test_zone_mean_is_area_weighted(self):
-        from erodem_post.report_zones import zone_stats
+        from erodem.post.report_zones import zone_stats
         y = np.zeros(60)
         y[[10, 11]] = [1.0, 4.0]              # bins [30, 33) and [33, 36), zone 1
         area = np.ones(60)
@@ -141,7 +140,7 @@ class ZoneFinder(unittest.TestCase):
 
 class ThermoLog(unittest.TestCase):
     def test_inflight_column_over_two_runs_with_info_lines(self):
-        from erodem_post.report_run import thermo_column
+        from erodem.post.report_run import thermo_column
         with tempfile.TemporaryDirectory() as d:
             p = os.path.join(d, "log.dem")
             with open(p, "w") as f:
@@ -477,7 +476,7 @@ class BadInput(unittest.TestCase):
 
     def run_cli(self):
         tool = os.path.join(os.environ.get("ERODEM_BIN", ""), "erodem-report")
-        cmd = [tool] if os.path.isfile(tool) else [sys.executable, "-m", "erodem_post.report"]
+        cmd = [tool] if os.path.isfile(tool) else [sys.executable, "-m", "erodem.post.report"]
         return subprocess.run(cmd + [self.root, "-q"], capture_output=True, text=True)
 
     def assert_error(self, *words):
@@ -543,7 +542,7 @@ class Recorded(unittest.TestCase):
         rf.write_particle_dump(os.path.join(dem, "particles_0.txt"), [
             (0, [(1, 10.5, 5.0), (2, 40.5, 4.0), (3, 100.5, 3.0)]),
             (100, [(1, 10.5, 7.0), (2, 40.5, 4.0), (3, 100.5, 3.0)])])
-        # vary given as the erodem-case key, as erodem_case.study writes it
+        # vary given as the erodem-case key, as erodem.case.study writes it
         rf.write_study(root, specs, [{"name": "velocity", "vary": "gas.velocity",
                                       "runs": ["u15.24", "u30.48"]}],
                        extra={"base_run": "u30.48"})

@@ -3,7 +3,7 @@
 The impacts are placed by hand on the wall of the default U-bend (R = 3.25 D, D = 0.041 m) at
 chosen bend angles theta and circumferential angles phi, with chosen speeds and angles, so the
 counts per zone and bin, the rates per second and the means follow by hand (written out in each
-test). Wall points are built here from the bend description (not with erodem_post.geometry):
+test). Wall points are built here from the bend description (not with erodem.post.geometry):
     p = c + R e(theta) + a (cos(phi) e(theta) + sin(phi) n),
     e(theta) = cos(theta) e0 + sin(theta) t0
 """
@@ -11,18 +11,16 @@ test). Wall points are built here from the bend description (not with erodem_pos
 import math
 import os
 import subprocess
-import sys
 import tempfile
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import fixtures as fx  # noqa: E402
-from erodem_post import PostError  # noqa: E402
-from erodem_post.impacts import COLUMNS, read_impact_csv  # noqa: E402
-from erodem_post.post import read_csv_table  # noqa: E402
-from erodem_post.spectra import impact_spectra, write_spectra  # noqa: E402
+import fixtures as fx
+from erodem.post import PostError
+from erodem.post.impacts import COLUMNS, read_impact_csv
+from erodem.post.post import read_csv_table
+from erodem.post.spectra import impact_spectra, write_spectra
 
 BEND = fx.default_bend()
 R, A = BEND["bend_radius"], 0.5 * BEND["diameter"]

@@ -18,17 +18,15 @@ import math
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import test_end_to_end as e2e  # noqa: E402
-from erodem_post.impacts import read_impacts  # noqa: E402
-from erodem_post.spectra import impact_spectra  # noqa: E402
-from erodem_post.tracks import particle_tracks  # noqa: E402
+import test_end_to_end as e2e
+from erodem.post.impacts import read_impacts
+from erodem.post.spectra import impact_spectra
+from erodem.post.tracks import particle_tracks
 
 DUMP_EVERY = 500      # steps between particle snapshots (1e-4 s)
 

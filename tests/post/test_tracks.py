@@ -10,17 +10,15 @@ docs/post.md). The real dump is tests/post/fixtures/liggghts_dump.20.txt (values
 import math
 import os
 import subprocess
-import sys
 import tempfile
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import fixtures as fx  # noqa: E402
-from erodem_post import PostError  # noqa: E402
-from erodem_post.post import read_csv_table  # noqa: E402
-from erodem_post.tracks import particle_tracks, write_tracks  # noqa: E402
+import fixtures as fx
+from erodem.post import PostError
+from erodem.post.post import read_csv_table
+from erodem.post.tracks import particle_tracks, write_tracks
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REAL_DUMP = os.path.join(HERE, "fixtures", "liggghts_dump.20.txt")

@@ -5,17 +5,15 @@ triangle must give the same bins as a CSV with W = d * area (docs/post.md, "kind
 """
 
 import os
-import sys
 import tempfile
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import fixtures as fx  # noqa: E402
-from erodem_post import PostError  # noqa: E402
-from erodem_post.binning import profile  # noqa: E402
-from erodem_post.geometry import BendGeometry  # noqa: E402
+import fixtures as fx
+from erodem.post import PostError
+from erodem.post.binning import profile
+from erodem.post.geometry import BendGeometry
 
 try:
     import vtk
@@ -60,7 +58,7 @@ class VtkDump(unittest.TestCase):
         self.tmp.cleanup()
 
     def test_depth_field_bins_like_the_csv(self):
-        from erodem_post.vtkdump import read_vtk_dump
+        from erodem.post.vtkdump import read_vtk_dump
         w = read_vtk_dump(self.vtk, "wear", "depth", (1.0, 5.0), 2700.0)
         np.testing.assert_allclose(w.area, self.a, rtol=1e-7)
         np.testing.assert_allclose(w.W, self.depth * self.a, rtol=1e-7)
@@ -73,7 +71,7 @@ class VtkDump(unittest.TestCase):
         np.testing.assert_allclose(p.wall.rate, ref.wall.rate, rtol=1e-7)
 
     def test_post_files_with_a_dump(self):
-        from erodem_post.post import post_files, read_csv_table
+        from erodem.post.post import post_files, read_csv_table
         bj = os.path.join(self.tmp.name, "bend.json")
         fx.write_bend_json(bj, self.bend)
         out = os.path.join(self.tmp.name, "post")
@@ -87,8 +85,8 @@ class VtkDump(unittest.TestCase):
         self.assertAlmostEqual(s["total_wear_rate_kg_s"] / s["total_wear_rate_m3_s"], 2700.0)
 
     def test_errors(self):
-        from erodem_post.post import read_any
-        from erodem_post.vtkdump import read_vtk_dump
+        from erodem.post.post import read_any
+        from erodem.post.vtkdump import read_vtk_dump
         with self.assertRaisesRegex(PostError, "no cell field 'wearr'; fields: wear, other"):
             read_vtk_dump(self.vtk, "wearr", "depth", (0.0, 1.0))
         with self.assertRaisesRegex(PostError, "needs the accumulation window"):

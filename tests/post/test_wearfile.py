@@ -1,16 +1,14 @@
 """Parsing of the `fix wear/siem` CSV (format in docs/post.md) and joining of several files."""
 
 import os
-import sys
 import tempfile
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import fixtures as fx  # noqa: E402
-from erodem_post import PostError  # noqa: E402
-from erodem_post.wearfile import assemble, read_wear_csv  # noqa: E402
+import fixtures as fx
+from erodem.post import PostError
+from erodem.post.wearfile import assemble, read_wear_csv
 
 HEADER = fx.HEADER
 
@@ -139,7 +137,7 @@ class Parse(unittest.TestCase):
         self.assertAlmostEqual(r.total_volume_rate, 2e-15, delta=1e-30)
 
     def test_empty_window_skipped_only_when_asked(self):
-        from erodem_post.wearfile import read_run
+        from erodem.post.wearfile import read_run
         c, n, a, w = two_triangles()
         fx.write_wear_csv(self.path("w0.csv"), c, n, a, 0 * w, t0=1.0, t1=1.0)
         fx.write_wear_csv(self.path("w1.csv"), c, n, a, w, t0=1.0, t1=2.0)

@@ -1,4 +1,4 @@
-"""The study workflow (cases/workflow/Snakefile, scripts/run_study.sh, erodem_case/study.py) on
+"""The study workflow (cases/workflow/Snakefile, scripts/run_study.sh, erodem/case/study.py) on
 tests/workflow/tiny_study.toml: two gas velocities, two sizes in one of them, coarse and short.
 
 What must hold (docs/study.md): the study expands to the runs and gas cases expected by hand
@@ -13,15 +13,13 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(REPO, "flowfield_export", "casegen"))
-from erodem_case.params import CaseError  # noqa: E402
-from erodem_case.study import expand  # noqa: E402
+from erodem.case.params import CaseError
+from erodem.case.study import expand
 
 TINY = os.path.join(HERE, "tiny_study.toml")
 NOMINAL = 0.000208          # kg/s, ubend template (paper Table 1)

@@ -6,5 +6,6 @@ foreach(check oblique normal conditions touched window mpi restart lifecycle err
   add_test(NAME plugins_wear_siem_${check}
            COMMAND ${ERODEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_wear_siem.py ${check}
                    --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE})
-  set_tests_properties(plugins_wear_siem_${check} PROPERTIES LABELS fast TIMEOUT 120)
+  set_tests_properties(plugins_wear_siem_${check} PROPERTIES LABELS fast TIMEOUT 120
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/..")  # liggghts_log
 endforeach()

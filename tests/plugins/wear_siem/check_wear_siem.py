@@ -58,8 +58,7 @@ import tempfile
 import reference_contact as ref
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.dirname(HERE))  # tests/plugins: shared log helpers
-from liggghts_log import MPI_ENV, thermo  # noqa: E402
+from liggghts_log import MPI_ENV, thermo
 
 MESH = os.path.join(HERE, "strip.stl")
 

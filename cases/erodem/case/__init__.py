@@ -1,0 +1,1 @@
+"""erodem-case: pipe-bend cases (templates, stage table, dem and post stages, studies)."""

@@ -1,0 +1,250 @@
+"""dem stage: particles through the frozen gas field with erodem (LIGGGHTS + plugin styles).
+
+Writes DIR/dem/in.dem (dem_script.build), runs `mpirun -np N erodem -in in.dem` in DIR/dem (one
+rank: plain `erodem`), shows the progress lines, and ends with the mass balance
+inserted = in flight + out through the outlet + lost, printed and written to dem/mass_balance.json.
+Restart files go to dem/restart/ every dem.restart_interval. A stage that stopped before its end
+(killed, out of time on a cluster) resumes from the latest of them when it runs again with the
+same script (dem/run.json keeps the fresh script's hash): in.resume.dem reads the restart file,
+defines the same fixes again (they take back their state: feed, outlet counts, wear totals,
+unwritten impacts) and sets the clock back with `reset_time step x dt`, since LIGGGHTS 3.8's
+read_restart does not keep the simulated time, in which the feed, the wear window and the
+progress are counted. Files the stopped run wrote after that step are removed first; those up to
+it are kept. Any change of the script (case values, erodem-case version) starts over.
+docs/dem_stage.md.
+"""
+import glob
+import hashlib
+import json
+import os
+import re
+import shutil
+
+from . import dem_script
+from erodem_gas.foam_run import run_tool
+from .params import CaseError
+from erodem_gas.stage_export import bin_dir
+
+RESTART_DIR = "restart"
+FRESH = "in.dem"
+RESUME = "in.resume.dem"
+RUN_RECORD = "run.json"      # the fresh script's hash: what a resume must continue
+OUTPUTS = ("wear_*.csv", "impacts_*.csv", "wall_*.vtk", "particles_*.txt")
+_STEP = re.compile(r"_(\d+)\.[a-z]+$")
+
+
+def check_values(v):
+    """Cross-parameter checks the per-key ranges cannot express; CaseError names the keys."""
+    d, D = v["particles.diameter"], v["geometry.diameter"]
+    if d >= 0.25 * D:
+        raise CaseError(f"particles.diameter = {d!r}: must be below geometry.diameter / 4 "
+                        f"= {0.25 * D!r} m")
+    if v["particles.velocity_fluctuation"] >= v["particles.velocity"]:
+        raise CaseError(f"particles.velocity_fluctuation = {v['particles.velocity_fluctuation']!r}"
+                        f": must be below particles.velocity = {v['particles.velocity']!r} m/s "
+                        "(no particle may start backwards out of the inlet)")
+    dt = dem_script.contact_settings(v)["dt"]
+    for key in ("dem.output_interval", "dem.restart_interval", "dem.thermo_interval"):
+        if v[key] < dt:
+            raise CaseError(f"{key} = {v[key]!r}: shorter than the time step {dt:.4g} s")
+    if v["dem.skin"] < v["particles.diameter"]:
+        raise CaseError(f"dem.skin = {v['dem.skin']!r}: must be at least particles.diameter "
+                        f"= {v['particles.diameter']!r} m")
+
+
+_THERMO = re.compile(r"^\s*(\d+)\s+(\S+)\s+(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$")
+
+
+def progress_printer(printer, t_end):
+    seen = set()   # each distinct warning once (insertion warns at every empty batch)
+
+    def on_line(line):
+        m = _THERMO.match(line)
+        if m:
+            t, n, m_out, lost, cpu, left = (float(m.group(i)) for i in (2, 3, 5, 6, 8, 9))
+            printer(f"  t = {t:.4f} / {t_end:.4g} s, {int(n)} in flight, out {m_out:.3e} kg, "
+                    f"lost {int(lost)}, {cpu:.0f} s so far, ~{left:.0f} s left")
+        elif line.startswith(("erodem dem:", "ERROR", "MASS_BALANCE", "WARNING")):
+            if line not in seen:
+                seen.add(line)
+                printer("  " + line.rstrip())
+    return on_line
+
+
+def drop_files_before_window(dem_dir):
+    """fix wear/siem writes its files (wear, impacts) from step 0 on; the files of the fill hold
+    empty windows (window_end <= window_start) and nothing else, so they are removed."""
+    for p in glob.glob(os.path.join(dem_dir, "wear_*.csv")) + \
+            glob.glob(os.path.join(dem_dir, "impacts_*.csv")):
+        head = {}
+        with open(p, encoding="utf-8") as f:
+            for line in f:
+                if not line.startswith("#"):
+                    break
+                m = re.match(r"#\s*(window_start_s|window_end_s)\s*=\s*(\S+)", line)
+                if m:
+                    head[m.group(1)] = float(m.group(2))
+        if len(head) == 2 and head["window_end_s"] <= head["window_start_s"]:
+            os.remove(p)
+
+
+def parse_mass_balance(log_path):
+    text = open(log_path, encoding="utf-8", errors="replace").read()
+    lines = [l for l in text.splitlines() if l.startswith("MASS_BALANCE ")]
+    if not lines:
+        raise CaseError(f"erodem printed no MASS_BALANCE line; see {log_path}")
+    f = lines[-1].split()[1:]
+    raw = {f[i]: float(f[i + 1]) for i in range(0, len(f) - 1, 2)}
+    return raw
+
+
+def thermo_rows(log_path):
+    """(t, in flight, m_in, m_out) of every progress line of the dem log (numpy-free)."""
+    rows = []
+    with open(log_path, encoding="utf-8", errors="replace") as f:
+        for line in f:
+            m = _THERMO.match(line)
+            if m:
+                rows.append(tuple(float(m.group(i)) for i in (2, 3, 4, 5)))
+    return rows
+
+
+def window_flow(rows, t_fill):
+    """Over the wear window: mean particles in flight (the cost driver), and the mass out
+    through the outlet over the mass fed, both over the window (1 when the outflow has reached
+    the feed, i.e. the fill was long enough: the study reports it per run)."""
+    win = [r for r in rows if r[0] >= t_fill - 1e-12]
+    if len(win) < 2:
+        return {}
+    (t0, _, in0, out0), (t1, _, in1, out1) = win[0], win[-1]
+    fed = in1 - in0
+    return {"mean_in_flight": sum(r[1] for r in win) / len(win),
+            "fed_kg": fed, "out_kg": out1 - out0,
+            "out_over_fed": (out1 - out0) / fed if fed > 0 else None,
+            "from_s": t0, "to_s": t1}
+
+
+def step_of(path):
+    m = _STEP.search(os.path.basename(path))
+    return int(m.group(1)) if m else None
+
+
+def resume_point(dem_dir, script, total_steps):
+    """Step of the latest restart file of an unfinished run of this very script, or None."""
+    try:
+        with open(os.path.join(dem_dir, RUN_RECORD), encoding="utf-8") as f:
+            record = json.load(f)
+    except (OSError, ValueError):
+        return None
+    if record.get("script_sha256") != hashlib.sha256(script.encode()).hexdigest():
+        return None
+    steps = [step_of(p) for p in glob.glob(os.path.join(dem_dir, RESTART_DIR, "dem_*.restart"))]
+    steps = [n for n in steps if n is not None and 0 < n < total_steps]
+    return max(steps) if steps else None
+
+
+def remove_outputs(dem_dir, after_step=None):
+    """Result files of an earlier run: all of them, or those written after `after_step`."""
+    for pattern in OUTPUTS:
+        for p in glob.glob(os.path.join(dem_dir, pattern)):
+            n = step_of(p)
+            if after_step is None or (n is not None and n > after_step):
+                os.remove(p)
+    if after_step is not None:
+        for p in glob.glob(os.path.join(dem_dir, RESTART_DIR, "dem_*.restart")):
+            n = step_of(p)
+            if n is None or n > after_step:
+                os.remove(p)
+
+
+def run(case_dir, v, options, printer):
+    check_values(v)
+    exe = os.path.join(bin_dir(), "erodem")
+    if not os.access(exe, os.X_OK):
+        raise CaseError(f"erodem not found in {bin_dir()}; build erodem first (cmake --build build)")
+    geo = os.path.join(case_dir, "geometry")
+    stls = [os.path.join(geo, f"{s}.stl") for s in ("wall", "inlet", "outlet")]
+    for p in stls + [os.path.join(geo, "bend.json")]:
+        if not os.path.isfile(p):
+            raise CaseError(f"{p} missing: run the mesh stage first")
+    if v["dem.gas"] and not os.path.isfile(os.path.join(case_dir, "field.h5")):
+        raise CaseError(f"{case_dir}/field.h5 missing: run the export stage first (or dem.gas = 0)")
+    with open(os.path.join(geo, "bend.json"), encoding="utf-8") as f:
+        bend = json.load(f)
+    bounds = dem_script.stl_bounds(stls)
+    dem_dir = os.path.join(case_dir, "dem")
+    os.makedirs(os.path.join(dem_dir, RESTART_DIR), exist_ok=True)
+
+    c = dem_script.contact_settings(v)
+    script = dem_script.build(v, bend, bounds)
+    steps = dem_script.run_steps(v, c["dt"])
+    total = steps["total_steps"]
+    t_end = total * c["dt"]
+    printer(f"  time step {c['dt']:.4g} s = particle-wall contact time {c['contact_time']:.4g} s"
+            f" / {v['dem.steps_per_contact']}; {total} steps to t = {t_end:.6g} s, wear from "
+            f"t = {steps['fill_steps'] * c['dt']:.6g} s")
+    resume = resume_point(dem_dir, script, total)
+    earlier_rows = []
+    if resume is None:
+        # a new run: results and restarts of an earlier one would mix with this one's
+        shutil.rmtree(os.path.join(dem_dir, RESTART_DIR), ignore_errors=True)
+        os.makedirs(os.path.join(dem_dir, RESTART_DIR))
+        remove_outputs(dem_dir)
+        with open(os.path.join(dem_dir, FRESH), "w", encoding="utf-8") as f:
+            f.write(script)
+        with open(os.path.join(dem_dir, RUN_RECORD), "w", encoding="utf-8") as f:
+            json.dump({"script": FRESH, "script_sha256": hashlib.sha256(script.encode()).hexdigest(),
+                       "total_steps": total}, f, indent=2)
+        inp, log = FRESH, "log.dem"
+    else:
+        printer(f"  resuming the stopped run at step {resume} (t = {resume * c['dt']:.6g} s) from "
+                f"{RESTART_DIR}/{dem_script.restart_name(resume)}")
+        remove_outputs(dem_dir, after_step=resume)
+        # the progress lines of the stopped run up to the restart step, for the window flow
+        if os.path.isfile(os.path.join(dem_dir, "log.dem")):
+            earlier_rows = [r for r in thermo_rows(os.path.join(dem_dir, "log.dem"))
+                            if r[0] <= resume * c["dt"] + 1e-12]
+            os.replace(os.path.join(dem_dir, "log.dem"),
+                       os.path.join(dem_dir, f"log.before_{resume}.dem"))
+        with open(os.path.join(dem_dir, RESUME), "w", encoding="utf-8") as f:
+            f.write(dem_script.build(v, bend, bounds, resume_step=resume))
+        inp, log = RESUME, "log.dem"
+    np_ = int(options.get("np", 1))
+    cmd = ([exe] if np_ == 1 else ["mpirun", "-np", str(np_), exe]) + \
+        ["-in", inp, "-log", log, "-echo", "none"]
+    run_tool(cmd, dem_dir, os.path.join(case_dir, "logs", "erodem.log"),
+             on_line=progress_printer(printer, t_end))
+
+    drop_files_before_window(dem_dir)
+    raw = parse_mass_balance(os.path.join(dem_dir, "log.dem"))
+    m = c["mass"]
+    n_in, n_fl, n_out = (int(round(raw[k])) for k in ("inserted_n", "inflight_n", "out_n"))
+    n_lost = n_in - n_fl - n_out
+    balance = {
+        "units": {"mass": "kg", "time": "s"},
+        "time_s": raw["time_s"],
+        "particle_mass_kg": m,
+        "inserted": {"particles": n_in, "mass_kg": raw["inserted_kg"]},
+        "in_flight": {"particles": n_fl, "mass_kg": n_fl * m},
+        "out_through_outlet": {"particles": n_out, "mass_kg": raw["out_kg"]},
+        "lost": {"particles": n_lost, "mass_kg": n_lost * m,
+                 "meaning": "left the simulation box other than through the outlet "
+                            "(thermo_modify lost ignore); 0 expected"},
+        "balanced": n_lost == 0,
+    }
+    with open(os.path.join(dem_dir, "mass_balance.json"), "w", encoding="utf-8") as f:
+        json.dump(balance, f, indent=2)
+        f.write("\n")
+    printer(f"  mass balance at t = {raw['time_s']:.4g} s: inserted {n_in} ({raw['inserted_kg']:.4e} kg)"
+            f" = in flight {n_fl} + out {n_out} ({raw['out_kg']:.4e} kg) + lost {n_lost}")
+    if n_lost:
+        printer(f"  WARNING: {n_lost} particle(s) lost (left the box elsewhere than the outlet)")
+    flow = window_flow(earlier_rows + thermo_rows(os.path.join(dem_dir, "log.dem")),
+                       steps["fill_steps"] * c["dt"])
+    if flow.get("out_over_fed") is not None:
+        printer(f"  wear window: {flow['mean_in_flight']:.0f} particles in flight on average, "
+                f"outflow / feed = {flow['out_over_fed']:.3f} (1: steady)")
+    return {"stage": "dem", "dt_s": c["dt"], "contact_time_s": c["contact_time"], "steps": total,
+            "fill_steps": steps["fill_steps"], "ranks": np_, "window_flow": flow,
+            "resumed_at_step": resume,
+            "mass_balance": "dem/mass_balance.json", "lost": n_lost}

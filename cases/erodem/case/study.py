@@ -1,0 +1,222 @@
+"""Studies: sets of erodem-case runs over shared gas fields (docs/study.md).
+
+A study file (TOML, e.g. cases/ubend/spheres.toml) names a template, values common to every run,
+profiles (run length and feed: `quick`, `paper`), sweeps (one case key varied, others fixed) and
+checks (extra runs beside a sweep's). `expand` turns it, for one profile, into the runs and the
+gas cases they share: one gas case per distinct set of the values the gas stages read
+([geometry], [gas], [mesh], [cfd]), so a size sweep solves the gas once. The Snakemake workflow
+(cases/workflow/Snakefile) builds its DAG from the result and writes it as STUDY/study.json, the
+manifest the report reads (schema erodem-study/1, docs/study.md).
+
+Feed. The paper feeds 0.000208 kg/s of sand; at 60 um that is 7e5 particles/s, and a particle
+run's cost grows with the particles in flight. A profile's `particle_rate` (1/s) caps the feed at
+that many particles per second: mass_flow = min(nominal, particle_rate x particle mass). The gas
+field is frozen and the suspension dilute (mass loading 0.004, volume fraction 3e-6 at 30.48 m/s: collisions
+between particles are rare), so wear is proportional to the feed; every wear rate is reported at
+the nominal feed by multiplying by rate_scale = nominal / simulated mass flow. A `checks` run at
+the full feed tests that proportionality (docs/study.md).
+
+Fill. A profile's `fill_gas_transits` k makes every run's fill at least k x pipe length / gas
+velocity: the particles' transit scales with 1 / gas velocity, so one fill time for all
+velocities is either too short at the lowest or wasted at the highest.
+"""
+import json
+import math
+import os
+
+from .params import CaseError, PARAMS, tomllib, validate
+from .stages import GAS_SECTIONS
+
+SCHEMA = "erodem-study/1"
+# the study's last step (erodem.post): the sweep report (findings 1-3, figures) or, for a
+# validation case, the penetration per mass of sand against bend angle
+REPORTS = ("erodem-report", "erodem-penetration")
+PROFILE_KEYS = {"particle_rate", "fill_gas_transits"}    # profile entries that are not case keys
+# short run-name tags of the keys studies vary (others get the key's last part)
+TAGS = {"particles.diameter": ("d", 1e6), "gas.velocity": ("u", 1.0),
+        "geometry.r_over_d": ("rd", 1.0), "particles.mass_flow": ("mf", 1e6)}
+
+
+def _fail(path, msg):
+    raise CaseError(f"{path}: {msg}")
+
+
+def _case_keys():
+    return {p.key for p in PARAMS}
+
+
+def _check_sets(path, where, sets):
+    keys = _case_keys()
+    if not isinstance(sets, dict):
+        _fail(path, f"{where}: expected a table of case keys")
+    for k in sets:
+        if k not in keys and k not in PROFILE_KEYS:
+            _fail(path, f"{where}: unknown key '{k}' (case keys: `erodem-case params`; "
+                        f"profile keys: {', '.join(sorted(PROFILE_KEYS))})")
+
+
+def tag(key, value):
+    prefix, scale = TAGS.get(key, (key.split(".")[-1], 1.0))
+    return f"{prefix}{float(value) * scale:g}"
+
+
+def _template_values(template):
+    from .cli import template_dir
+    path = os.path.join(template_dir(), f"{template}.toml")
+    try:
+        with open(path, encoding="utf-8") as f:
+            raw = tomllib.loads(f.read())
+    except FileNotFoundError:
+        raise CaseError(f"study template '{template}': {path} not found")
+    return validate(raw, path)
+
+
+def _case_values(template_values, sets, path, where):
+    """Full case values of template + sets, validated by the case table (ranges, kinds)."""
+    raw = {}
+    for k, val in {**template_values, **sets}.items():
+        sec, key = k.split(".", 1)
+        raw.setdefault(sec, {})[key] = val
+    return validate(raw, f"{path} ({where})")
+
+
+def pipe_length(v):
+    """Centre-line length of the pipe [m]: inlet leg + bend arc + outlet leg."""
+    radius = v["geometry.r_over_d"] * v["geometry.diameter"]
+    return (v["geometry.inlet_length"] + math.radians(v["geometry.bend_angle"]) * radius
+            + v["geometry.outlet_length"])
+
+
+def _fmt_set(key, value):
+    if isinstance(value, (list, tuple)):
+        return f"{key}=" + ",".join(repr(float(x)) for x in value)
+    return f"{key}={value!r}" if not isinstance(value, str) else f"{key}={value}"
+
+
+def expand(path, profile):
+    """The study of `path` for `profile`: dict with runs, gas cases, sweeps, checks (the
+    study.json content, plus `sets` per run/gas case for `erodem-case new --set`)."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            raw = tomllib.loads(f.read())
+    except OSError as e:
+        raise CaseError(f"cannot read study file {path}: {e.strerror}")
+    except tomllib.TOMLDecodeError as e:
+        raise CaseError(f"{path}: not valid TOML: {e}")
+    for sec in raw:
+        if sec not in ("study", "base", "profiles", "sweeps", "checks"):
+            _fail(path, f"unknown section [{sec}]; allowed: study, base, profiles, sweeps, checks")
+    st = raw.get("study", {})
+    if "name" not in st or "template" not in st:
+        _fail(path, "[study] needs name and template")
+    base = raw.get("base", {})
+    _check_sets(path, "[base]", base)
+    profiles = raw.get("profiles", {})
+    if profile not in profiles:
+        _fail(path, f"profile '{profile}' not defined; profiles: {', '.join(profiles) or 'none'}")
+    prof = profiles[profile]
+    _check_sets(path, f"[profiles.{profile}]", prof)
+    tvals = _template_values(st["template"])
+    base_values = {**tvals, **base}
+    nominal = float(base_values["particles.mass_flow"])
+
+    runs, order = {}, []
+
+    def add_run(sets, name=None):
+        sets = {**base, **{k: v for k, v in prof.items() if k not in PROFILE_KEYS}, **sets}
+        rate = sets.pop("particle_rate", prof.get("particle_rate", 0.0))
+        transits = sets.pop("fill_gas_transits", prof.get("fill_gas_transits", 0.0))
+        values = _case_values(tvals, sets, path, name or "run")
+        if transits and transits > 0:
+            # the fill must outlast the particles' transit, which scales with 1 / gas velocity:
+            # at least `transits` times the pipe length over the gas velocity
+            values["dem.fill_time"] = max(values["dem.fill_time"],
+                                          transits * pipe_length(values) / values["gas.velocity"])
+        m_p = values["particles.density"] * math.pi / 6.0 * values["particles.diameter"] ** 3
+        mass_flow = nominal if not rate or rate <= 0 else min(nominal, float(rate) * m_p)
+        values["particles.mass_flow"] = mass_flow
+        if name is None:
+            name = "_".join(tag(k, values[k]) for k in ("particles.diameter", "gas.velocity"))
+            if values["geometry.r_over_d"] != base_values["geometry.r_over_d"]:
+                name = tag("geometry.r_over_d", values["geometry.r_over_d"]) + "_" + name
+        for other in order:   # the same values under another name: one run
+            if runs[other]["values"] == values:
+                return other
+        if name in runs:
+            if runs[name]["values"] != values:
+                _fail(path, f"two different runs are both named '{name}'; give one a name")
+            return name
+        runs[name] = {"values": values, "mass_flow": mass_flow, "rate": rate}
+        order.append(name)
+        return name
+
+    sweeps = []
+    for i, sw in enumerate(raw.get("sweeps", [])):
+        where = f"[[sweeps]] {i + 1}"
+        for k in ("name", "vary", "values"):
+            if k not in sw:
+                _fail(path, f"{where}: needs '{k}'")
+        if sw["vary"] not in _case_keys():
+            _fail(path, f"{where}: vary = '{sw['vary']}' is not a case key")
+        fixed = sw.get("fixed", {})
+        _check_sets(path, f"{where} fixed", fixed)
+        names = [add_run({**fixed, sw["vary"]: val}) for val in sw["values"]]
+        sweeps.append({"name": sw["name"], "title": sw.get("title", sw["name"]),
+                       "vary": sw["vary"], "runs": names})
+    checks = []
+    for i, ch in enumerate(raw.get("checks", [])):
+        where = f"[[checks]] {i + 1}"
+        if "name" not in ch or "runs" not in ch:
+            _fail(path, f"{where}: needs 'name' and 'runs'")
+        names = []
+        for r in ch["runs"]:
+            sets = dict(r.get("set", {}))
+            _check_sets(path, f"{where} run", sets)
+            names.append(add_run(sets, r.get("name")))
+        checks.append({"name": ch["name"], "title": ch.get("title", ch["name"]), "runs": names})
+    if not order:
+        _fail(path, "no runs: add [[sweeps]] or [[checks]]")
+
+    # gas cases: one per distinct set of gas-stage values
+    gas, gas_of = {}, {}
+    gas_keys = sorted(k for k in _case_keys() if k.split(".", 1)[0] in GAS_SECTIONS)
+    groups = {}
+    for name in order:
+        v = runs[name]["values"]
+        key = json.dumps([v[k] for k in gas_keys])
+        groups.setdefault(key, []).append(name)
+    varying = [k for k in gas_keys
+               if len({json.dumps(runs[g[0]]["values"][k]) for g in groups.values()}) > 1]
+    for key, members in groups.items():
+        v = runs[members[0]]["values"]
+        gname = "_".join(tag(k, v[k]) for k in varying) or tag("gas.velocity", v["gas.velocity"])
+        sets = [_fmt_set(k, v[k]) for k in gas_keys if v[k] != tvals.get(k)]
+        gas[gname] = {"name": gname, "case_dir": f"gas/{gname}", "sets": sets,
+                      "gas_velocity_m_s": v["gas.velocity"],
+                      "r_over_d": v["geometry.r_over_d"], "runs": members}
+        for m in members:
+            gas_of[m] = gname
+
+    run_list = []
+    for name in order:
+        r = runs[name]
+        v = r["values"]
+        sets = [_fmt_set(k, v[k]) for k in sorted(v) if v[k] != tvals.get(k)]
+        run_list.append({
+            "name": name, "case_dir": f"runs/{name}", "gas": gas_of[name], "sets": sets,
+            "diameter_m": v["particles.diameter"], "gas_velocity_m_s": v["gas.velocity"],
+            "r_over_d": v["geometry.r_over_d"], "mass_flow_kg_s": r["mass_flow"],
+            "rate_scale": nominal / r["mass_flow"],
+            "fill_time_s": v["dem.fill_time"], "wear_time_s": v["dem.wear_time"]})
+    report = st.get("report", "erodem-report")
+    if report not in REPORTS:
+        _fail(path, f"[study] report = '{report}' unknown; allowed: {', '.join(REPORTS)}")
+    return {"schema": SCHEMA, "name": st["name"], "title": st.get("title", st["name"]),
+            "template": st["template"], "study_file": os.path.abspath(path), "report": report,
+            "profile": profile, "profile_values": prof,
+            "nominal_mass_flow_kg_s": nominal,
+            "gas": list(gas.values()), "runs": run_list, "sweeps": sweeps, "checks": checks}
+
+
+def manifest_text(study):
+    return json.dumps(study, indent=2) + "\n"

@@ -1,1 +1,0 @@
-"""erodem-case: pipe-bend cases (templates, blockMesh O-grid, STL walls, OpenFOAM gas solve)."""
