@@ -12,6 +12,7 @@ add_test(NAME slow.solved_ubend
 set_tests_properties(slow.solved_ubend PROPERTIES FIXTURES_SETUP solved_ubend LABELS slow
                      TIMEOUT 3600)
 add_subdirectory(physics)
+add_subdirectory(superquadric)
 add_subdirectory(field)
 add_subdirectory(casegen)
 add_subdirectory(plugins)
