@@ -1,7 +1,8 @@
 # Tests. Labels: `fast` (always, CI), `slow` (full-size checks, run by hand: ctest -L slow).
 # Each subdirectory tests one part; reference data sits next to its test with its source named.
 # A test that lacks a tool skips locally and fails in CI (CI=true, inherited from ctest's
-# environment): tests/support/require.{h,py}.
+# environment): tests/support/require.{h,py}; the Python tests find it on PYTHONPATH.
+set(ERODEM_TEST_SUPPORT ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 # The solved default U-bend of the slow tests: ERODEM_SOLVED_RUN, else made once under the build
 # tree by this fixture (erodem-case new + run --until export; up-to-date stages are skipped).

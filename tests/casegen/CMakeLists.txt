@@ -4,7 +4,7 @@
 #         2 ranks (about a minute).
 #   slow: full-size default U-bend and elbow90 solved to convergence on 2 ranks.
 set(_casegen_env
-    "PYTHONPATH=${ERODEM_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}"
+    "PYTHONPATH=${ERODEM_PYTHONPATH}:${ERODEM_TEST_SUPPORT}:${CMAKE_CURRENT_SOURCE_DIR}"
     "ERODEM_CASE=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/erodem-case"
     "ERODEM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 function(casegen_test name module label timeout)

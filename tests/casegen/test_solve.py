@@ -10,6 +10,7 @@ import unittest
 import numpy as np
 
 from casegen_util import new_case, read_text, run_cli
+from require import require
 
 SETS = ("mesh.scale=0.35", "cfd.max_iterations=300", "cfd.report_every=100")
 
@@ -85,8 +86,10 @@ class CoarseSolve(unittest.TestCase):
     def test_one_and_two_ranks_agree(self):
         u1, s1 = u_array(self.dirs[1])
         u2, s2 = u_array(self.dirs[2])
-        if not (s1["converged"] and s2["converged"]):
-            self.skipTest("coarse solve did not converge; agreement only defined when converged")
+        # agreement is defined only for converged solves: a solve that stopped converging
+        # would otherwise pass this test by skipping it
+        require(s1["converged"] and s2["converged"],
+                "coarse solve did not converge; agreement only defined when converged")
         self.assertEqual(u1.shape, u2.shape)
         # converged to residual 1e-5: the two decompositions agree far below 0.5 % of U_bulk
         self.assertLess(np.abs(u1 - u2).max(), 0.005 * 30.48)

@@ -17,11 +17,6 @@ def bin_dir():
     return os.environ.get("ERODEM_BIN", "")
 
 
-def have_tools(*tools):
-    return all(os.path.isfile(os.path.join(bin_dir(), t)) for t in tools) and \
-        shutil.which("blockMesh") is not None
-
-
 def run(args, cwd, timeout=600):
     """Runs a command; returns (returncode, stdout + stderr)."""
     r = subprocess.run(args, cwd=cwd, env=dict(os.environ, **MPI_ENV), capture_output=True,

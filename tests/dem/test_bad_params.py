@@ -9,6 +9,7 @@ import dem_util as du
 
 from erodem.case import params, stage_dem
 from erodem.case.params import CaseError
+from require import require_tools
 
 
 class BadDemParams(unittest.TestCase):
@@ -24,8 +25,7 @@ class BadDemParams(unittest.TestCase):
         return v
 
     def test_set_out_of_range_names_key_and_range(self):
-        if not du.have_tools("erodem-case"):
-            self.skipTest("ERODEM_BIN with erodem-case needed")
+        require_tools("erodem-case")
         for assignment, allowed in (("dem.restitution=1.5", "0 < e <= 1"),
                                     ("dem.kn=-2100", "> 0"),
                                     ("dem.friction=3", "0 <= mu <= 2"),
@@ -66,8 +66,7 @@ class BadDemParams(unittest.TestCase):
 
     def test_missing_inputs_are_named(self):
         os.environ.setdefault("ERODEM_BIN", du.bin_dir() or self.tmp)
-        if not du.have_tools("erodem"):
-            self.skipTest("ERODEM_BIN with erodem needed")
+        require_tools("erodem")
         with self.assertRaises(CaseError) as cm:
             stage_dem.run(self.tmp, self.values(), {}, print)
         self.assertIn("wall.stl missing: run the mesh stage first", str(cm.exception))

@@ -22,6 +22,7 @@ import unittest
 import numpy as np
 
 import dem_util as du
+from require import require_tools, require_programs
 
 KN = 2100.0            # N/m, paper Table 1
 E = 0.8                # -, paper Table 1
@@ -60,8 +61,8 @@ run {steps}
 class ContactCalibration(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        if not du.have_tools("erodem", "erodem-case"):
-            raise unittest.SkipTest("ERODEM_BIN with erodem, erodem-case and blockMesh needed")
+        require_tools("erodem", "erodem-case")
+        require_programs("blockMesh")
         cls.tmp = du.new_tmp("dem_cal_")
         cls.case = os.path.join(cls.tmp, "case")
         for args in (("new", "ubend", cls.case, "--set", "mesh.scale=0.5", "--set",

@@ -15,6 +15,7 @@ import shutil
 import unittest
 
 import dem_util as du
+from require import require_tools, require_programs
 
 def step_of(path):
     m = re.search(r"_(\d+)\.[a-z]+$", os.path.basename(path))
@@ -44,8 +45,8 @@ def total_energy(path):
 class Resume(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        if not du.have_tools("erodem", "erodem-case", "foam2h5"):
-            raise unittest.SkipTest("ERODEM_BIN with erodem, erodem-case, foam2h5 and blockMesh needed")
+        require_tools("erodem", "erodem-case", "foam2h5")
+        require_programs("blockMesh")
         cls.tmp = du.new_tmp("dem_resume_")
         cls.case = os.path.join(cls.tmp, "case")
         du.new_case(cls.case, du.SMALL_UBEND_SETS, cls.tmp)
@@ -169,8 +170,7 @@ print "TIME_AFTER ${t}"
 """
 
     def run_script(self, text):
-        if not du.have_tools("erodem"):
-            self.skipTest("ERODEM_BIN with erodem needed")
+        require_tools("erodem")
         tmp = du.new_tmp("reset_time_")
         try:
             with open(os.path.join(tmp, "in.t"), "w") as f:

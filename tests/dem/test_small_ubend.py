@@ -21,6 +21,7 @@ import unittest
 import numpy as np
 
 import dem_util as du
+from require import require_tools, require_programs
 
 SETS = du.SMALL_UBEND_SETS + ["cfd.report_every=50", "dem.finnie=1e-9"]
 MASS_FLOW = 0.000208   # kg/s (template default, paper Table 1)
@@ -30,8 +31,8 @@ RUN_TIME = 0.05        # s
 class SmallUBend(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        if not du.have_tools("erodem", "erodem-case", "foam2h5"):
-            raise unittest.SkipTest("ERODEM_BIN with erodem, erodem-case, foam2h5 and blockMesh needed")
+        require_tools("erodem", "erodem-case", "foam2h5")
+        require_programs("blockMesh")
         cls.tmp = du.new_tmp("dem_small_")
         cls.case = os.path.join(cls.tmp, "case")
         du.new_case(cls.case, SETS, cls.tmp)

@@ -22,6 +22,7 @@ import unittest
 import numpy as np
 
 from erodem.post.post import post_case, read_csv_table
+from require import require_tools, require_programs
 
 SPEED = 10.0          # m/s along +x
 T_HIT = 1.0e-3        # s, time of every first contact
@@ -66,12 +67,9 @@ def first_contact_theta(y0, z0, R, a):
 
 class BallisticUBend(unittest.TestCase):
     def setUp(self):
-        self.bin = os.environ.get("ERODEM_BIN")
-        for tool in ("erodem", "erodem-case"):
-            if not self.bin or not os.path.isfile(os.path.join(self.bin, tool)):
-                self.skipTest(f"ERODEM_BIN with {tool} not set (the ctest registration sets it)")
-        if shutil.which("blockMesh") is None:
-            self.skipTest("OpenFOAM's blockMesh not on PATH")
+        require_tools("erodem", "erodem-case")
+        require_programs("blockMesh")
+        self.bin = os.environ["ERODEM_BIN"]
         self.tmp = tempfile.mkdtemp(prefix="post_e2e_")
 
     def tearDown(self):

@@ -20,6 +20,7 @@ from erodem.post import PostError
 from erodem.post.compare import compare
 from erodem.post.post import post_case, post_files, read_csv_table
 from erodem.post.totals import totals
+from require import require_tools
 
 RHO = 2700.0
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -251,9 +252,8 @@ class Commands(unittest.TestCase):
     """The build/bin wrappers: exit status, one-line errors, outputs."""
 
     def setUp(self):
-        self.bin = os.environ.get("ERODEM_BIN")
-        if not self.bin or not os.path.isfile(os.path.join(self.bin, "erodem-post")):
-            self.skipTest("ERODEM_BIN with erodem-post not set (the ctest registration sets it)")
+        require_tools("erodem-post")
+        self.bin = os.environ["ERODEM_BIN"]
         self.tmp = tempfile.TemporaryDirectory()
 
     def tearDown(self):

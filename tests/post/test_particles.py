@@ -12,6 +12,7 @@ import fixtures as fx
 from erodem.post import PostError
 from erodem.post.geometry import BendGeometry
 from erodem.post.particles import read_dump, sector_speed
+from require import require_tools
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REAL_DUMP = os.path.join(HERE, "fixtures", "liggghts_dump.20.txt")
@@ -89,9 +90,8 @@ class Sectors(unittest.TestCase):
         self.assertTrue(np.isnan(mean[0]))
 
     def test_command_writes_the_curve(self):
-        bindir = os.environ.get("ERODEM_BIN")
-        if not bindir or not os.path.isfile(os.path.join(bindir, "erodem-sector-speed")):
-            self.skipTest("ERODEM_BIN with erodem-sector-speed not set")
+        require_tools("erodem-sector-speed")
+        bindir = os.environ["ERODEM_BIN"]
         with tempfile.TemporaryDirectory() as d:
             bj = os.path.join(d, "bend.json")
             fx.write_bend_json(bj, fx.default_bend(R=R))

@@ -12,6 +12,7 @@ import unittest
 import numpy as np
 
 from erodem.post.post import read_csv_table, write_csv
+from require import require_tools
 
 BIN = os.environ.get("ERODEM_BIN", "")
 
@@ -68,9 +69,8 @@ class Penetration(unittest.TestCase):
         self.assertTrue(os.path.isfile(os.path.join(self.tmp, "report",
                                                     "penetration_per_mass.png")))
 
-    @unittest.skipUnless(os.path.isfile(os.path.join(BIN, "erodem-penetration")),
-                         "ERODEM_BIN with erodem-penetration needed")
     def test_bad_input(self):
+        require_tools("erodem-penetration")
         rc, out = tool(self.tmp)
         self.assertEqual(rc, 2)
         self.assertIn("study.json: no study manifest", out)

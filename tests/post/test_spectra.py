@@ -21,6 +21,7 @@ from erodem.post import PostError
 from erodem.post.impacts import COLUMNS, read_impact_csv
 from erodem.post.post import read_csv_table
 from erodem.post.spectra import impact_spectra, write_spectra
+from require import require_tools
 
 BEND = fx.default_bend()
 R, A = BEND["bend_radius"], 0.5 * BEND["diameter"]
@@ -293,10 +294,8 @@ class BadInput(unittest.TestCase):
             impact_spectra([("a", a), ("elbow", elbow)], zones=[(20, 60)], quiet=True)
 
     def test_command_case_dir_and_errors(self):
-        bindir = os.environ.get("ERODEM_BIN")
-        tool = os.path.join(bindir or "", "erodem-impact-spectra")
-        if not bindir or not os.path.isfile(tool):
-            self.skipTest("ERODEM_BIN with erodem-impact-spectra not set")
+        require_tools("erodem-impact-spectra")
+        tool = os.path.join(os.environ["ERODEM_BIN"], "erodem-impact-spectra")
         case = self.path("case")
         os.makedirs(os.path.join(case, "geometry"))
         os.makedirs(os.path.join(case, "dem"))

@@ -27,6 +27,7 @@ import test_end_to_end as e2e
 from erodem.post.impacts import read_impacts
 from erodem.post.spectra import impact_spectra
 from erodem.post.tracks import particle_tracks
+from require import require_tools, require_programs
 
 DUMP_EVERY = 500      # steps between particle snapshots (1e-4 s)
 
@@ -34,12 +35,9 @@ DUMP_EVERY = 500      # steps between particle snapshots (1e-4 s)
 class BallisticSpectraAndTracks(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.bin = os.environ.get("ERODEM_BIN")
-        for tool in ("erodem", "erodem-case"):
-            if not cls.bin or not os.path.isfile(os.path.join(cls.bin, tool)):
-                raise unittest.SkipTest(f"ERODEM_BIN with {tool} not set")
-        if shutil.which("blockMesh") is None:
-            raise unittest.SkipTest("OpenFOAM's blockMesh not on PATH")
+        require_tools("erodem", "erodem-case")
+        require_programs("blockMesh")
+        cls.bin = os.environ["ERODEM_BIN"]
         cls.tmp = tempfile.mkdtemp(prefix="post_spectra_e2e_")
         cls.case = case = os.path.join(cls.tmp, "case")
         cls.run_cmd([os.path.join(cls.bin, "erodem-case"), "new", "ubend", case], cls.tmp)

@@ -19,6 +19,7 @@ import fixtures as fx
 from erodem.post import PostError
 from erodem.post.post import read_csv_table
 from erodem.post.tracks import particle_tracks, write_tracks
+from require import require_tools
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REAL_DUMP = os.path.join(HERE, "fixtures", "liggghts_dump.20.txt")
@@ -248,10 +249,8 @@ class RealDump(unittest.TestCase):
 
 class Command(unittest.TestCase):
     def test_case_dir_and_errors(self):
-        bindir = os.environ.get("ERODEM_BIN")
-        tool = os.path.join(bindir or "", "erodem-tracks")
-        if not bindir or not os.path.isfile(tool):
-            self.skipTest("ERODEM_BIN with erodem-tracks not set")
+        require_tools("erodem-tracks")
+        tool = os.path.join(os.environ["ERODEM_BIN"], "erodem-tracks")
         with tempfile.TemporaryDirectory() as d:
             case = os.path.join(d, "case")
             for sub in ("geometry", "dem", "logs"):

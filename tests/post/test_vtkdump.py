@@ -14,12 +14,10 @@ import fixtures as fx
 from erodem.post import PostError
 from erodem.post.binning import profile
 from erodem.post.geometry import BendGeometry
+from require import require_module
 
-try:
-    import vtk
-    from vtk.util.numpy_support import numpy_to_vtk
-except ImportError:       # python3-vtk9 is in scripts/install-deps.sh; skip clearly if absent
-    vtk = None
+vtk = require_module("vtk", "python3-vtk9")          # in scripts/install-deps.sh
+numpy_to_vtk = require_module("vtk.util.numpy_support", "python3-vtk9").numpy_to_vtk
 
 
 def write_dump(path, vertices, fields):
@@ -42,7 +40,6 @@ def write_dump(path, vertices, fields):
     w.Write()
 
 
-@unittest.skipIf(vtk is None, "python3-vtk9 not installed")
 class VtkDump(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()

@@ -20,6 +20,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
 from erodem.case.params import CaseError
 from erodem.case.study import expand
+from require import require_tools, require_programs
 
 TINY = os.path.join(HERE, "tiny_study.toml")
 NOMINAL = 0.000208          # kg/s, ubend template (paper Table 1)
@@ -116,12 +117,11 @@ class Expand(unittest.TestCase):
         self._bad(head + sweep + "[extras]\n", "unknown section [extras]")
 
 
-@unittest.skipUnless(shutil.which("snakemake") and shutil.which("blockMesh") and
-                     os.path.isfile(os.path.join(os.environ.get("ERODEM_BIN", ""), "erodem")),
-                     "snakemake, OpenFOAM and ERODEM_BIN with erodem needed")
 class Workflow(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
+        require_programs("snakemake", "blockMesh")
+        require_tools("erodem")
         cls.tmp = tempfile.mkdtemp(prefix="erodem_study_")
         cls.out = os.path.join(cls.tmp, "study")
         cls.study = os.path.join(cls.tmp, "tiny.toml")
