@@ -212,6 +212,33 @@ def where_the_time_goes(data, gas):
             f"{len(data)} run(s); post {post:.0f} s{share(post)}.")
 
 
+def findings_lines(verdicts):
+    """The report's findings section: one line per verdict, its reasons below it."""
+    L = []
+    for v in verdicts:
+        L.append(f"- **Finding {v.finding}: {v.verdict}.** {v.claim}.")
+        L += [f"  - {r}" for r in v.reasons]
+    return L
+
+
+def run_table_lines(data):
+    """The per-run table (zone peaks, total, impacts, window, dem wall time) as markdown rows."""
+    L = ["| run | " + " | ".join(f"zone {k} ({lo:g}-{hi:g} deg)" for k, (lo, hi)
+                                 in enumerate(ZONES_DEG, 1))
+         + " | total (m3/s) | impacts | window (s) | dem wall (s) |",
+         "|---|---|---|---|---|---|---|---|"]
+    for d in data.values():
+        if not d.has_wear:
+            L.append(f"| {d.run.name} | " + " | ".join(["no data"] * 3) + " | | | | "
+                     f"{_f(d.timing.dem_s, '.0f')} |")
+            continue
+        zs = " | ".join(f"{_f(z.peak_deg, '.1f')} deg: {_pm(z.peak, z.peak_sem)}"
+                        + ("" if z.real_peak else " *") for z in d.zones)
+        L.append(f"| {d.run.name} | {zs} | {_pm(d.total, d.total_sem)} | {_f(d.impacts, '.0f')} "
+                 f"| {_f(d.window_s, '.4g')} ({d.n_sub} sub) | {_f(d.timing.dem_s, '.0f')} |")
+    return L
+
+
 def markdown(study, data, verdicts, figs, gas, out, tables):
     rel = lambda p: os.path.relpath(p, out)
     uname, ncpu = machine()
@@ -237,26 +264,11 @@ def markdown(study, data, verdicts, figs, gas, out, tables):
                  f"`{os.path.relpath(r.case_dir, study.root)}`"
                  + ("" if d.has_wear else f" ({d.note})") + " |")
     L += ["", "## Findings of the paper (docs/model.md), decided from the numbers", ""]
-    for v in verdicts:
-        L.append(f"- **Finding {v.finding}: {v.verdict}.** {v.claim}.")
-        for r in v.reasons:
-            L.append(f"  - {r}")
+    L += findings_lines(verdicts)
     L += ["", "## Per run: zone peaks, total wear rate, impacts, window, run time", "",
           "Zone peak = the bin of largest extrados rate in the zone (m/s, ± 1 s.e. batch means); "
-          "`*` = no prominent peak there (the zone's maximum is a shoulder or slope).", "",
-          "| run | " + " | ".join(f"zone {k} ({lo:g}-{hi:g} deg)" for k, (lo, hi)
-                                   in enumerate(ZONES_DEG, 1))
-          + " | total (m3/s) | impacts | window (s) | dem wall (s) |",
-          "|---|---|---|---|---|---|---|---|"]
-    for d in data.values():
-        if not d.has_wear:
-            L.append(f"| {d.run.name} | " + " | ".join(["no data"] * 3) + " | | | | "
-                     f"{_f(d.timing.dem_s, '.0f')} |")
-            continue
-        zs = " | ".join(f"{_f(z.peak_deg, '.1f')} deg: {_pm(z.peak, z.peak_sem)}"
-                        + ("" if z.real_peak else " *") for z in d.zones)
-        L.append(f"| {d.run.name} | {zs} | {_pm(d.total, d.total_sem)} | {_f(d.impacts, '.0f')} "
-                 f"| {_f(d.window_s, '.4g')} ({d.n_sub} sub) | {_f(d.timing.dem_s, '.0f')} |")
+          "`*` = no prominent peak there (the zone's maximum is a shoulder or slope).", ""]
+    L += run_table_lines(data)
     L += ["", f"Table: [{rel(tables[0])}]({rel(tables[0])}).", ""]
     if study.checks:
         L += ["## Checks", "", "Scaled to the paper's feed, against the first run of each "
