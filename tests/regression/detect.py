@@ -24,6 +24,7 @@ bitwise equal, as on the machine that made the files, round-off of another compi
 still passes). fix wear/siem writes 10 significant digits, so its file resolves 1e-10.
 
   detect.py CHECK --erodem ERODEM --mpirun MPIRUN [--make-field MAKE_BOX_FIELD]
+      (with tests/plugins and tests/plugins/wear_siem on PYTHONPATH, as ctest sets them)
       compares a 1-rank run with the reference; exit 1 and the differing values on a change.
       It also checks that the comparison catches a change: the reference with one value moved
       by 10 tolerances must be reported.
@@ -43,7 +44,6 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-TESTS = os.path.dirname(HERE)
 SPREAD_FACTOR = 10.0
 TOL_FLOOR = 1e-12
 
@@ -52,8 +52,7 @@ TOL_FLOOR = 1e-12
 
 def wear_siem_run(args, procs):
     """{tri: {column: value}} of the row-of-impacts case, final wear CSV."""
-    sys.path.insert(0, os.path.join(TESTS, "plugins", "wear_siem"))
-    import check_wear_siem as ws
+    import check_wear_siem as ws   # tests/plugins/wear_siem, on PYTHONPATH (ctest sets it)
     steps = 2000
     workdir, _, _ = ws.run_case(args, ws.row_of_impacts(), steps, procs=procs)
     table = read_table(os.path.join(workdir, f"wear_{steps}.csv"), key="tri")
@@ -230,8 +229,9 @@ def write_reference(path, check, key, table, measured, tol):
                 f"# tolerance_from = 1-rank vs 2-rank runs of this fixture differ by at most "
                 f"{measured:.3g} x column max; tol = max({SPREAD_FACTOR:g} x that, "
                 f"{TOL_FLOOR:g})\n"
-                f"# regenerate = tests/regression/detect.py {check} --update --erodem "
-                f"build/bin/erodem --mpirun mpirun --make-field build/bin/make_box_field\n")
+                f"# regenerate = PYTHONPATH=tests/plugins:tests/plugins/wear_siem "
+                f"tests/regression/detect.py {check} --update --erodem build/bin/erodem "
+                f"--mpirun mpirun --make-field build/bin/make_box_field\n")
         f.write(",".join([key] + cols) + "\n")
         for k in sorted(table):
             f.write(",".join([str(k)] + [repr(table[k][c]) for c in cols]) + "\n")
