@@ -34,3 +34,45 @@ inline double cg_friction_coefficient(double f_s, double alpha) {
 }
 
 } // namespace erodem::physics
+
+namespace erodem::physics {
+
+// Contact law of a parcel (issue 11's scaling, docs/physics.md "Coarse graining"): one place for
+// every contact parameter of the linear spring-dashpot (docs/model.md eqs. 6-9). The paper does not
+// state it; erodem keeps each original contact's dimensionless history:
+//   k_n, k_t ~ alpha   : peak overlap / diameter and the contact-time / transit ratio preserved
+//                        (t_c ~ sqrt(m / k) ~ alpha, the parcel's size over the same speed);
+//   eta_n, eta_t ~ alpha^2 (absolute, kg/s), i.e. eta / m ~ 1/alpha (mass-specific, as LIGGGHTS'
+//                        hooke/stiffness takes gamman): the restitution coefficient is unchanged
+//                        (e depends on eta / sqrt(m k) only);
+//   friction           : unchanged by default (the literature's choice: the same sliding angle
+//                        and shear work per mass), or f_s / sqrt(alpha) (the paper's eq. 30).
+// With this, every contact force of a parcel is alpha^2 times an original's at the same
+// dimensionless time and, integrated over its alpha-times-longer contact, the impulse and the
+// shear work are alpha^3 times an original's: what alpha^3 originals exert and dissipate.
+enum class CgFriction { Unchanged, PaperSqrtAlpha };
+
+struct LinearContactLaw {
+  double kn = 0, kt = 0;        // N/m
+  double eta_n = 0, eta_t = 0;  // kg/s (absolute damping)
+  double friction = 0;          // Coulomb coefficient
+};
+
+inline LinearContactLaw cg_contact_law(const LinearContactLaw& original, double alpha,
+                                       CgFriction rule = CgFriction::Unchanged) {
+  LinearContactLaw p = original;
+  p.kn = alpha * original.kn;
+  p.kt = alpha * original.kt;
+  p.eta_n = alpha * alpha * original.eta_n;
+  p.eta_t = alpha * alpha * original.eta_t;
+  if (rule == CgFriction::PaperSqrtAlpha) p.friction = cg_friction_coefficient(original.friction, alpha);
+  return p;
+}
+
+// The same for a mass-specific damping coefficient (gamma = eta / m_eff, LIGGGHTS' hooke/stiffness
+// gamman in 1/s): the parcel's mass is alpha^3 times larger, so gamma scales by 1/alpha.
+inline double cg_mass_specific_damping(double gamma_original, double alpha) {
+  return gamma_original / alpha;
+}
+
+} // namespace erodem::physics
