@@ -5,6 +5,7 @@ set(ERODEM_POST_TESTS test_geometry test_wearfile test_binning test_peaks test_v
     test_spectra_end_to_end)
 list(APPEND ERODEM_POST_TESTS test_report)   # erodem-report on synthetic studies
 list(APPEND ERODEM_POST_TESTS test_penetration)   # erodem-penetration (validation studies)
+list(APPEND ERODEM_POST_TESTS test_wall_life)     # remaining wall life on synthetic fields
 foreach(t IN LISTS ERODEM_POST_TESTS)
   add_test(NAME post_${t}
            COMMAND ${ERODEM_PYTHON} -m unittest -v ${t}

@@ -1,0 +1,129 @@
+"""Wall life (erodem.post.wall_life) on synthetic wear fields with known rates (hand values).
+
+A flat plate of equal triangles (centroids on a 1 mm grid, 1 mm2 each) stands for the wall: the
+patch average of a uniform field is the field; a linear field's disc average is its centre value
+(symmetry); a hot spot of known rate sets the shortest life t = allowed_loss x thickness / rate.
+The statistical check draws Poisson impact counts per batch from known mean rates and asks that
+the one-sided 95 % bootstrap lower bound lie below the true life in at least 90 % of 200 synthetic
+runs (nominal 95 %; a test at 95 % itself would fail a correct code by chance too often), while
+its median stays above half the true life.
+"""
+import math
+import unittest
+
+import numpy as np
+
+from erodem.post.errors import PostError
+from erodem.post.wall_life import patch_rates, patches, wall_life
+
+PITCH = 1e-3           # m
+AREA = 1e-6            # m2 per triangle
+
+
+def plate(n=30):
+    x, y = np.meshgrid(np.arange(n) * PITCH, np.arange(n) * PITCH, indexing="ij")
+    c = np.column_stack([x.ravel(), y.ravel(), np.zeros(n * n)])
+    return c, np.full(n * n, AREA)
+
+
+class Deterministic(unittest.TestCase):
+    def test_uniform_rate_gives_the_hand_life_on_every_patch(self):
+        c, a = plate()
+        rate = 2e-12                          # m/s
+        T, B = 0.1, 4                         # s per batch, batches
+        W = np.full((B, len(a)), rate * AREA * T)
+        res = wall_life(c, a, W, T, 3e-3, allowed_loss=0.5, patch_radius_m=2.5e-3)
+        expected = 0.5 * 3e-3 / rate          # 7.5e8 s
+        np.testing.assert_allclose(res.patch_life_s, expected, rtol=1e-12)
+        self.assertAlmostEqual(res.life_s / expected, 1.0, places=12)
+        self.assertEqual(res.refused, "")
+        self.assertAlmostEqual(res.hot_rel_se, 0.0, places=12)
+        self.assertAlmostEqual(res.lower_bound_s / expected, 1.0, places=12)
+
+    def test_mass_scale_divides_the_life(self):
+        c, a = plate(10)
+        W = np.full((3, len(a)), 1e-18)
+        one = wall_life(c, a, W, 0.1, 1e-3)
+        three = wall_life(c, a, W, 0.1, 1e-3, mass_scale=3.0)
+        self.assertAlmostEqual(one.life_s / three.life_s, 3.0, places=12)
+
+    def test_linear_field_patch_average_is_the_centre_value(self):
+        c, a = plate()
+        rate = 1e-12 * (1 + 10 * c[:, 0] / (30 * PITCH))
+        flat, off = patches(c, 3.2e-3)
+        r = patch_rates(rate * AREA * 1.0, a, 1.0, flat, off)
+        centre = 15 * 30 + 15                 # an interior triangle
+        self.assertAlmostEqual(r[centre] / rate[centre], 1.0, places=12)
+
+    def test_hot_spot_is_found_with_its_rate(self):
+        c, a = plate()
+        rate = np.full(len(a), 1e-13)
+        hot = 12 * 30 + 20
+        near = np.linalg.norm(c - c[hot], axis=1) <= 2.0e-3
+        rate[near] = 5e-12                    # a uniform disc of 13 triangles
+        W = np.tile(rate * AREA * 0.2, (5, 1))
+        res = wall_life(c, a, W, 0.2, 2e-3, allowed_loss=1.0, patch_radius_m=1.5e-3)
+        self.assertEqual(res.hot_spot, hot)   # the disc's centre has a patch entirely inside it
+        self.assertAlmostEqual(res.hot_rate_m_s / 5e-12, 1.0, places=12)
+        self.assertAlmostEqual(res.life_s / (2e-3 / 5e-12), 1.0, places=12)
+
+
+class Statistical(unittest.TestCase):
+    def test_lower_bound_covers_the_true_life(self):
+        c, a = plate(20)
+        n = len(a)
+        hot = 10 * 20 + 10
+        d = np.linalg.norm(c - c[hot], axis=1)
+        # Impacts per triangle per batch (mean) and the removed volume of one impact.
+        lam = 2.0 + 60.0 * np.exp(-(d / 2e-3) ** 2)
+        w_imp, T, B, R = 1e-18, 0.05, 10, 2.5e-3
+        flat, off = patches(c, R)
+        true_rate = patch_rates(lam * w_imp / T, a, 1.0, flat, off)
+        true_life = 1e-3 / true_rate.max()
+        rng = np.random.default_rng(7)
+        covered, bounds = 0, []
+        runs = 200
+        for _ in range(runs):
+            counts = rng.poisson(lam, size=(B, n))
+            res = wall_life(c, a, counts * w_imp, T, 1e-3, allowed_loss=1.0, patch_radius_m=R,
+                            replicates=200, seed=int(rng.integers(1 << 30)))
+            self.assertEqual(res.refused, "")
+            covered += res.lower_bound_s <= true_life
+            bounds.append(res.lower_bound_s / true_life)
+        self.assertGreaterEqual(covered / runs, 0.90)
+        self.assertGreater(float(np.median(bounds)), 0.5)
+
+    def test_refuses_a_noisy_hot_spot(self):
+        c, a = plate(10)
+        rng = np.random.default_rng(3)
+        W = rng.poisson(0.05, size=(4, len(a))) * 1e-18   # a handful of impacts in all
+        res = wall_life(c, a, W, 0.1, 1e-3, patch_radius_m=0.4e-3)  # one-triangle patches
+        self.assertNotEqual(res.refused, "")
+        self.assertTrue(math.isnan(res.life_s))
+        self.assertIn("relative s.e.", res.refused)
+
+
+class BadInput(unittest.TestCase):
+    def setUp(self):
+        self.c, self.a = plate(5)
+        self.W = np.full((2, len(self.a)), 1e-18)
+
+    def test_thickness_must_be_positive(self):
+        for t in (0.0, -1e-3, float("nan")):
+            with self.assertRaisesRegex(PostError, "thickness"):
+                wall_life(self.c, self.a, self.W, 0.1, t)
+
+    def test_allowed_loss_in_zero_one(self):
+        for loss in (0.0, 1.5, -0.1):
+            with self.assertRaisesRegex(PostError, "allowed loss"):
+                wall_life(self.c, self.a, self.W, 0.1, 1e-3, allowed_loss=loss)
+
+    def test_no_wear_data(self):
+        with self.assertRaisesRegex(PostError, "no wear data"):
+            wall_life(self.c, self.a, np.zeros((0, len(self.a))), 0.1, 1e-3)
+        with self.assertRaisesRegex(PostError, "no wear data"):
+            wall_life(np.zeros((0, 3)), np.zeros(0), np.zeros((2, 0)), 0.1, 1e-3)
+
+
+if __name__ == "__main__":
+    unittest.main()
