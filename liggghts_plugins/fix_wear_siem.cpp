@@ -25,6 +25,7 @@
 #include "mesh_module_injection.h"
 #include "modify.h"
 #include "output.h"
+#include "physics/constants.h"
 #include "physics/siem.h"
 #include "tri_mesh.h"
 #include "update.h"
@@ -81,7 +82,7 @@ constexpr int kRestartFormat = 2;
 constexpr int kRestartFormatNoImpacts = 1;
 constexpr int kOutputColumns = 10; // id, cx, cy, cz, nx, ny, nz, area, E, impacts
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kRadToDeg = 180.0 / physics::kPi;
 
 // Every rank's rows concatenated in rank order on rank 0 (empty elsewhere): the restart and CSV
 // writers need each triangle once, and each rank holds its owned triangles only.

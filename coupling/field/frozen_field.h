@@ -6,11 +6,12 @@
 // the mesh points, so it is continuous and exact for linear fields.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
+
+#include "physics/vec3.h"
 
 namespace erodem::field {
 
@@ -21,7 +22,7 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-using Vec3 = std::array<double, 3>;
+using physics::Vec3; // the one 3-vector type (physics/vec3.h)
 
 // Gas state at a point. SI units: U [m/s], vorticity = curl U [1/s], k [m2/s2], epsilon [m2/s3].
 struct GasSample {

@@ -9,9 +9,16 @@
 #include <string>
 
 #include "field_data.h"
-#include "vec3_math.h"
+#include "physics/vec3.h"
 
 namespace erodem::field {
+using physics::operator+;
+using physics::operator-;
+using physics::operator*;
+using physics::cross;
+using physics::dot;
+using physics::norm;
+
 namespace {
 
 // Bins per cell, on average over the bounding box: one keeps bin lists short (a few cells).
@@ -27,13 +34,12 @@ void face_centre_and_area(const FieldMesh& m, std::int64_t f, Vec3& centre, Vec3
   const std::int64_t n = e - b;
   Vec3 avg{0, 0, 0};
   for (std::int64_t i = b; i < e; ++i)
-    avg = add(avg, point_at(m, m.face_points[i]));
-  avg = scale(avg, 1.0 / static_cast<double>(n));
+    avg = avg + point_at(m, m.face_points[i]);
+  avg = (1.0 / static_cast<double>(n)) * avg;
   if (n == 3) {
     centre = avg;
-    area = scale(cross(sub(point_at(m, m.face_points[b + 1]), point_at(m, m.face_points[b])),
-                       sub(point_at(m, m.face_points[b + 2]), point_at(m, m.face_points[b]))),
-                 0.5);
+    area = 0.5 * cross(point_at(m, m.face_points[b + 1]) - point_at(m, m.face_points[b]),
+                       point_at(m, m.face_points[b + 2]) - point_at(m, m.face_points[b]));
     return;
   }
   Vec3 sum_n{0, 0, 0}, sum_ac{0, 0, 0};
@@ -41,15 +47,15 @@ void face_centre_and_area(const FieldMesh& m, std::int64_t f, Vec3& centre, Vec3
   for (std::int64_t i = 0; i < n; ++i) {
     const Vec3 p0 = point_at(m, m.face_points[b + i]);
     const Vec3 p1 = point_at(m, m.face_points[b + (i + 1) % n]);
-    const Vec3 c = scale(add(add(p0, p1), avg), 1.0 / 3.0);
-    const Vec3 nrm = cross(sub(p1, p0), sub(avg, p0));
+    const Vec3 c = (1.0 / 3.0) * (p0 + p1 + avg);
+    const Vec3 nrm = cross(p1 - p0, avg - p0);
     const double a = norm(nrm);
-    sum_n = add(sum_n, nrm);
+    sum_n = sum_n + nrm;
     sum_a += a;
-    sum_ac = add(sum_ac, scale(c, a));
+    sum_ac = sum_ac + a * c;
   }
-  centre = sum_a > 0 ? scale(sum_ac, 1.0 / sum_a) : avg;
-  area = scale(sum_n, 0.5);
+  centre = sum_a > 0 ? (1.0 / sum_a) * sum_ac : avg;
+  area = 0.5 * sum_n;
 }
 
 void build_bins(FieldMesh& m) {
@@ -74,7 +80,7 @@ void build_bins(FieldMesh& m) {
     }
   }
   CellBins& g = m.bins;
-  const Vec3 ext = sub(m.bounds_max, m.bounds_min);
+  const Vec3 ext = m.bounds_max - m.bounds_min;
   const double vol = std::max(ext[0], 1e-30) * std::max(ext[1], 1e-30) * std::max(ext[2], 1e-30);
   const double target = std::min<double>(kMaxBins, std::max(1.0, kBinsPerCell * nc));
   const double h = std::cbrt(vol / target);
@@ -157,13 +163,13 @@ void compute_mesh_geometry(FieldMesh& m) {
   for (std::int64_t f = 0; f < nf; ++f) {
     for (std::int64_t c : {m.owner[f], m.neighbour[f]}) {
       if (c < 0) continue;
-      est[c] = add(est[c], fc[f]);
+      est[c] = est[c] + fc[f];
       ++nfaces[c];
     }
   }
   for (std::int64_t c = 0; c < nc; ++c) {
     if (nfaces[c] < 4) throw FieldError("mesh: cell " + std::to_string(c) + " has < 4 faces");
-    est[c] = scale(est[c], 1.0 / nfaces[c]);
+    est[c] = (1.0 / nfaces[c]) * est[c];
   }
 
   std::vector<Vec3> ctr(nc, Vec3{0, 0, 0});
@@ -173,8 +179,8 @@ void compute_mesh_geometry(FieldMesh& m) {
       const std::int64_t c = side == 0 ? m.owner[f] : m.neighbour[f];
       if (c < 0) continue;
       const double sign = side == 0 ? 1.0 : -1.0;
-      const double pyr3 = sign * dot(fa[f], sub(fc[f], est[c])); // 3 x pyramid volume
-      ctr[c] = add(ctr[c], scale(add(scale(fc[f], 0.75), scale(est[c], 0.25)), pyr3));
+      const double pyr3 = sign * dot(fa[f], fc[f] - est[c]); // 3 x pyramid volume
+      ctr[c] = ctr[c] + pyr3 * (0.75 * fc[f] + 0.25 * est[c]);
       vol[c] += pyr3;
     }
   }

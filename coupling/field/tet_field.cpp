@@ -9,9 +9,14 @@
 #include <cmath>
 #include <sstream>
 
-#include "vec3_math.h"
+#include "physics/vec3.h"
 
 namespace erodem::field {
+using physics::operator-;
+using physics::cross;
+using physics::dot;
+using physics::norm;
+
 namespace {
 
 // A tet whose |6V| is below this fraction of (its longest edge)^3 is degenerate (collinear face
@@ -134,8 +139,8 @@ void TetField::build_tets(const FieldMesh& m) {
         tet.v[2] = static_cast<std::int32_t>(b);
         tet.v[3] = static_cast<std::int32_t>(cc);
         std::fill(std::begin(tet.nb), std::end(tet.nb), -1);
-        const Vec3 e1 = sub(mesh_point(m, a), centre), e2 = sub(mesh_point(m, b), centre),
-                   e3 = sub(mesh_point(m, cc), centre);
+        const Vec3 e1 = mesh_point(m, a) - centre, e2 = mesh_point(m, b) - centre,
+                   e3 = mesh_point(m, cc) - centre;
         const Vec3 c23 = cross(e2, e3), c31 = cross(e3, e1), c12 = cross(e1, e2);
         const double det = dot(e1, c23);
         const double len = std::max({norm(e1), norm(e2), norm(e3)});

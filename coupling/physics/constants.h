@@ -1,4 +1,6 @@
-// Mathematical constants shared by the physics correlations (C++17 has no std::numbers).
+// Mathematical constants of erodem (C++17 has no std::numbers). The one definition of pi: every
+// C++ part (coupling/, plugin styles, foam2h5, tests) uses erodem::physics::kPi, never M_PI or a
+// literal.
 #pragma once
 
 namespace erodem::physics {

@@ -1,6 +1,9 @@
-// Minimal 3-vector arithmetic on std::array<double, 3> for the physics correlations.
-// Same type as erodem::field::Vec3, so sampled gas values pass straight in. Header-only, inline,
-// no allocation: these run per particle per step.
+// The one 3-vector type of erodem, std::array<double, 3>, and its arithmetic: the physics
+// correlations, the frozen field (erodem::field::Vec3 is this type), foam2h5 and the plugin styles
+// all use it, so sampled gas values pass straight into the correlations. Header-only, inline, no
+// allocation: these run per particle per step. std::array lives in namespace std, so
+// argument-dependent lookup does not find these operators: code outside erodem::physics brings
+// them in with using-declarations (`using erodem::physics::operator+;` ...).
 #pragma once
 
 #include <array>

@@ -23,14 +23,19 @@
 #include <filesystem>
 #include <unordered_map>
 
-#include "vec3_math.h"
+#include "physics/vec3.h"
 #include "vtk_messages.h"
 
 namespace erodem::foam2h5 {
 namespace fs = std::filesystem;
 using field::FieldArray;
 using field::FieldMesh;
-using field::Vec3;
+using physics::operator+;
+using physics::operator-;
+using physics::operator*;
+using physics::cross;
+using physics::dot;
+using physics::Vec3;
 
 namespace {
 
@@ -92,8 +97,8 @@ void build_faces(vtkUnstructuredGrid* grid, FieldMesh& m,
     Vec3 cc{0, 0, 0};
     const vtkIdType ncp = cell->GetNumberOfPoints();
     for (vtkIdType i = 0; i < ncp; ++i)
-      cc = field::add(cc, pt(cell->GetPointId(i)));
-    cc = field::scale(cc, 1.0 / static_cast<double>(ncp));
+      cc = cc + pt(cell->GetPointId(i));
+    cc = (1.0 / static_cast<double>(ncp)) * cc;
     for (int j = 0; j < cell->GetNumberOfFaces(); ++j) {
       vtkCell* face = cell->GetFace(j);
       const vtkIdType n = face->GetNumberOfPoints();
@@ -114,11 +119,11 @@ void build_faces(vtkUnstructuredGrid* grid, FieldMesh& m,
       Vec3 nrm{0, 0, 0}, fc{0, 0, 0};
       for (vtkIdType i = 0; i < n; ++i) {
         const Vec3 a = pt(ids[i]), b = pt(ids[(i + 1) % n]);
-        nrm = field::add(nrm, field::cross(a, b));
-        fc = field::add(fc, a);
+        nrm = nrm + cross(a, b);
+        fc = fc + a;
       }
-      fc = field::scale(fc, 1.0 / static_cast<double>(n));
-      if (field::dot(nrm, field::sub(fc, cc)) < 0) std::reverse(ids.begin() + 1, ids.end());
+      fc = (1.0 / static_cast<double>(n)) * fc;
+      if (dot(nrm, fc - cc) < 0) std::reverse(ids.begin() + 1, ids.end());
       m.face_points.insert(m.face_points.end(), ids.begin(), ids.end());
       m.face_offsets.push_back(static_cast<std::int64_t>(m.face_points.size()));
       m.owner.push_back(c);

@@ -4,10 +4,15 @@
 
 #include <array>
 
-#include "vec3_math.h"
+#include "physics/vec3.h"
 
 namespace erodem::foam2h5 {
-using field::Vec3;
+using physics::operator+;
+using physics::operator-;
+using physics::operator*;
+using physics::cross;
+using physics::dot;
+using physics::Vec3;
 
 field::FieldArray compute_vorticity(const field::FieldMesh& m, const field::FieldArray& U) {
   const std::int64_t nc = m.n_cells(), np = m.n_points(), nf = m.n_faces();
@@ -21,9 +26,8 @@ field::FieldArray compute_vorticity(const field::FieldMesh& m, const field::Fiel
     const std::int64_t p0 = m.face_points[b];
     for (std::int64_t j = 1; j + 1 < n; ++j) {
       const std::int64_t p1 = m.face_points[b + j], p2 = m.face_points[b + j + 1];
-      const Vec3 S =
-          field::scale(field::cross(field::sub(pt(p1), pt(p0)), field::sub(pt(p2), pt(p0))), 0.5);
-      const Vec3 xc = field::scale(field::add(field::add(pt(p0), pt(p1)), pt(p2)), 1.0 / 3.0);
+      const Vec3 S = 0.5 * cross(pt(p1) - pt(p0), pt(p2) - pt(p0));
+      const Vec3 xc = (1.0 / 3.0) * (pt(p0) + pt(p1) + pt(p2));
       double u[3];
       for (int k = 0; k < 3; ++k)
         u[k] = (U.point[3 * p0 + k] + U.point[3 * p1 + k] + U.point[3 * p2 + k]) / 3.0;
@@ -32,7 +36,7 @@ field::FieldArray compute_vorticity(const field::FieldMesh& m, const field::Fiel
         if (c < 0) continue;
         const double sign = side == 0 ? 1.0 : -1.0;
         const Vec3 cc{m.cell_centres[3 * c], m.cell_centres[3 * c + 1], m.cell_centres[3 * c + 2]};
-        vol[c] += sign * field::dot(field::sub(xc, cc), S) / 3.0;
+        vol[c] += sign * dot(xc - cc, S) / 3.0;
         for (int i = 0; i < 3; ++i)
           for (int k = 0; k < 3; ++k)
             grad[c][3 * i + k] += sign * S[i] * u[k];

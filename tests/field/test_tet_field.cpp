@@ -10,12 +10,14 @@
 
 #include "field_data.h"
 #include "frozen_field.h"
+#include "physics/constants.h"
 #include "tet_field.h"
 #include "test_support.h"
 
 namespace erodem::field {
 namespace {
 
+using physics::kPi;
 using test::LinearField;
 
 constexpr int kRandomPoints = 10000;
@@ -148,7 +150,7 @@ std::vector<Vec3> helix_path(int n) {
     if (s < leg) {
       path.push_back({R + v, -leg + s, u});
     } else {
-      const double th = std::min((s - leg) / R, M_PI / 2 * 0.999);
+      const double th = std::min((s - leg) / R, kPi / 2 * 0.999);
       path.push_back({(R + v) * std::cos(th), (R + v) * std::sin(th), u});
     }
   }
@@ -178,7 +180,7 @@ TEST_F(Bend90, HintedWalkAgreesWithColdSearch) {
 
 TEST_F(Bend90, PointsOutsideTheGasAreOutsideWithZeroStateAndKeepTheHint) {
   // Pipe radius 0.02 m, bend radius 0.06 m about z, inlet plane y = -0.04, outlet plane x = 0.
-  const double c45 = std::cos(M_PI / 4);
+  const double c45 = std::cos(kPi / 4);
   const std::vector<Vec3> outside = {
       {0.06 + 0.0205, -0.02, 0.0},                         // beyond the wall of the inlet leg
       {0.06, -0.02, 0.0205},                               // beyond the wall, +z side

@@ -22,13 +22,20 @@
 
 #include "field_data.h"
 #include "frozen_field.h"
+#include "physics/constants.h"
+#include "physics/vec3.h"
 #include "tet_field.h"
 
 namespace erodem::field {
 namespace {
 namespace fs = std::filesystem;
-
-constexpr double kPi = 3.14159265358979323846;
+using physics::kPi;
+using physics::operator+;
+using physics::operator-;
+using physics::operator*;
+using physics::cross;
+using physics::dot;
+using physics::norm;
 
 std::string solved_run() {
   const char* env = std::getenv("ERODEM_SOLVED_RUN");
@@ -49,14 +56,6 @@ double case_value(const std::string& run, const std::string& section, const std:
   throw std::runtime_error("case.toml: no " + section + "." + key);
 }
 
-Vec3 add(const Vec3& a, const Vec3& b, double s = 1.0) {
-  return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]};
-}
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
 // Volume flow through the disc of radius `radius` at `centre` with unit normal `n`: midpoint
 // rule in polar coordinates. Points between the faceted mesh wall and the circle are Outside and
 // contribute the no-slip 0, so the integral covers exactly the mesh's cross-section.
@@ -74,7 +73,7 @@ double disc_flow(const TetField& f, const FieldArray& u_cells, bool cell_values,
     const double r = (i + 0.5) * dr;
     for (int j = 0; j < kSpokes; ++j) {
       const double phi = (j + 0.5) * dphi;
-      const Vec3 x = add(add(centre, e1, r * std::cos(phi)), e2, r * std::sin(phi));
+      const Vec3 x = centre + (r * std::cos(phi)) * e1 + (r * std::sin(phi)) * e2;
       GasSample s;
       if (f.sample(x, hint, s) != Location::Inside) continue;
       if (cell_values) {
@@ -103,10 +102,10 @@ double patch_area(const FieldMesh& m, const std::string& patch) {
     Vec3 sum{0, 0, 0};
     for (std::int64_t i = b + 1; i + 1 < e; ++i) {
       const Vec3 p0 = pt(m.face_points[b]);
-      const Vec3 c = cross(add(pt(m.face_points[i]), p0, -1), add(pt(m.face_points[i + 1]), p0, -1));
-      sum = add(sum, c, 0.5);
+      const Vec3 c = cross(pt(m.face_points[i]) - p0, pt(m.face_points[i + 1]) - p0);
+      sum = sum + 0.5 * c;
     }
-    area += std::sqrt(dot(sum, sum));
+    area += norm(sum);
   }
   return area;
 }
@@ -198,11 +197,11 @@ TEST_F(SolvedUBend, OuterWallGasSlowerThanInnerAtBendEntry) {
     const Vec3 centre{0, big_r_, 0};
     Hint h = kNoHint;
     GasSample so, si;
-    ASSERT_EQ(field_->sample(add(centre, radial, big_r_ + offset), h, so), Location::Inside);
+    ASSERT_EQ(field_->sample(centre + (big_r_ + offset) * radial, h, so), Location::Inside);
     h = kNoHint;
-    ASSERT_EQ(field_->sample(add(centre, radial, big_r_ - offset), h, si), Location::Inside);
-    outer += std::sqrt(dot(so.U, so.U));
-    inner += std::sqrt(dot(si.U, si.U));
+    ASSERT_EQ(field_->sample(centre + (big_r_ - offset) * radial, h, si), Location::Inside);
+    outer += norm(so.U);
+    inner += norm(si.U);
   }
   std::cout << "[ figures  ] mean speed at the bend entry: outer " << outer / 5 << ", inner "
             << inner / 5 << " m/s\n";
