@@ -13,13 +13,10 @@ add_executable(erodem_field_tests
   test_field_h5.cpp
   test_tet_field.cpp
   test_foam2h5_cli.cpp
-  test_vorticity.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../../flowfield_export/foam2h5/vorticity.cpp)
-target_include_directories(erodem_field_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../flowfield_export/foam2h5
-  ${CMAKE_CURRENT_SOURCE_DIR}/../../coupling/field)
+  test_vorticity.cpp)
 target_include_directories(erodem_field_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(erodem_field_tests PRIVATE erodem_field ${HDF5_LIBRARIES} GTest::gtest_main
-  Threads::Threads)
+target_link_libraries(erodem_field_tests PRIVATE erodem_foam2h5 erodem_field ${HDF5_LIBRARIES}
+  GTest::gtest_main Threads::Threads)
 target_compile_definitions(erodem_field_tests PRIVATE
   ERODEM_BEND90_DIR="${BEND90_DIR}" ERODEM_FOAM2H5="$<TARGET_FILE:foam2h5>")
 add_dependencies(erodem_field_tests foam2h5)
