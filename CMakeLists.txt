@@ -1,6 +1,7 @@
 # erodem: one CMake build for every C++ part; `ctest` runs all tests.
 # Targets: erodem_coupling (frozen-field library + physics correlations, no LIGGGHTS),
-# foam2h5 (OpenFOAM case -> field.h5), erodem (LIGGGHTS + plugin styles), tests.
+# erodem_foam2h5 + foam2h5 (OpenFOAM case -> field.h5), erodem (LIGGGHTS + plugin styles), tests
+# (when BUILD_TESTING is on).
 cmake_minimum_required(VERSION 3.18)
 project(erodem VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -46,13 +47,20 @@ if(NOT LIGGGHTS_INCLUDE_DIR OR NOT LIGGGHTS_LIBRARY)
   message(FATAL_ERROR "erodem: LIGGGHTS headers/library not found (Debian: libliggghts-dev)")
 endif()
 
-find_package(GTest REQUIRED)
-enable_testing()
-include(GoogleTest)
+# Tests (and GTest, which only they use) are built when BUILD_TESTING is on, CTest's convention and
+# default; a product build, -DBUILD_TESTING=OFF, needs no libgtest-dev.
+option(BUILD_TESTING "Build erodem's tests (needs GTest, Debian: libgtest-dev)" ON)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+endif()
 
 add_subdirectory(coupling)
 add_subdirectory(flowfield_export)
 add_subdirectory(liggghts_plugins)
 add_subdirectory(cases/post)
-add_subdirectory(tests)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
 add_subdirectory(benchmarks)
