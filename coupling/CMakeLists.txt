@@ -5,5 +5,8 @@
 add_subdirectory(physics)
 add_subdirectory(field)
 add_subdirectory(superquadric)
+# All of coupling/ in one target; through erodem_superquadric it carries Eigen, which only the
+# superquadric geometry and contact use (Newton solves, rotations, inertia tensors): the
+# correlations and the field code stay on physics::Vec3 (std::array).
 add_library(erodem_coupling INTERFACE)
-target_link_libraries(erodem_coupling INTERFACE erodem_physics erodem_field)
+target_link_libraries(erodem_coupling INTERFACE erodem_physics erodem_field erodem_superquadric)

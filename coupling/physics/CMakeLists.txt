@@ -5,7 +5,3 @@ add_library(erodem_physics STATIC shape.cpp)
 target_include_directories(erodem_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_features(erodem_physics PUBLIC cxx_std_17)
 set_target_properties(erodem_physics PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# Eigen (header-only) is here for the superquadric work's small linear algebra: Newton solves for
-# contact points, rotations, inertia tensors of shapes. Nothing includes it yet; the correlations
-# and Vec3 stay on the standard library (no conversion of the code to Eigen types).
-target_link_libraries(erodem_physics PUBLIC Eigen3::Eigen)

@@ -1,6 +1,7 @@
-// The one 3-vector type of erodem, std::array<double, 3>, and its arithmetic: the physics
-// correlations, the frozen field (erodem::field::Vec3 is this type), foam2h5 and the plugin styles
-// all use it, so sampled gas values pass straight into the correlations. Header-only, inline, no
+// The 3-vector of erodem, std::array<double, 3>, and its arithmetic: the physics correlations,
+// the frozen field (erodem::field::Vec3 is this type), foam2h5 and the plugin styles all use it,
+// so sampled gas values pass straight into the correlations (only coupling/superquadric works on
+// Eigen vectors, for its linear algebra). Header-only, inline, no
 // allocation: these run per particle per step. std::array lives in namespace std, so
 // argument-dependent lookup does not find these operators: code outside erodem::physics brings
 // them in with using-declarations (`using erodem::physics::operator+;` ...).
