@@ -10,9 +10,11 @@
 #include <cmath>
 #include <random>
 
+#include "physics/constants.h"
 #include "superquadric/pair_contact.h"
 
 namespace sq = erodem::superquadric;
+using erodem::physics::kPi;
 using sq::Vec3;
 
 namespace {
@@ -156,7 +158,7 @@ TEST(PairContact, DeepOverlapsFindTheMinimumOfAnExhaustiveScan) {
     double scan = 1e300;
     for (int i = 0; i < 400; ++i)
       for (int j = 0; j < 800; ++j) {
-        const double th = M_PI * (i + 0.5) / 400, ph = 2 * M_PI * j / 800;
+        const double th = kPi * (i + 0.5) / 400, ph = 2 * kPi * j / 800;
         const Vec3 n(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
         const Vec3 sa = pa.x + Ra * sq::support_point(a, Ra.transpose() * n);
         const Vec3 sb = pb.x + Rb * sq::support_point(b, -(Rb.transpose() * n));
