@@ -1,7 +1,9 @@
 # coupling/: everything about the frozen gas field that does not need LIGGGHTS.
 #   physics/ - fluid-force correlations as plain functions (erodem_physics)
 #   field/   - field.h5 schema, reader/writer, point location and interpolation (erodem_field)
+#   contact/ - particle-wall contact geometry: facet-edge merging (erodem_contact)
 add_subdirectory(physics)
 add_subdirectory(field)
+add_subdirectory(contact)
 add_library(erodem_coupling INTERFACE)
-target_link_libraries(erodem_coupling INTERFACE erodem_physics erodem_field)
+target_link_libraries(erodem_coupling INTERFACE erodem_physics erodem_field erodem_contact)
