@@ -42,8 +42,8 @@ add_dependencies(erodem_plugins erodem_model_styles)
 target_include_directories(erodem_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(erodem_plugins SYSTEM PUBLIC ${ERODEM_GENERATED_DIR} ${LIGGGHTS_INCLUDE_DIR})
 target_link_libraries(erodem_plugins PUBLIC ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
-# Styles use the frozen field and the physics correlations (coupling/).
-target_link_libraries(erodem_plugins PUBLIC erodem_field erodem_physics)
+# Styles use the frozen field, the physics correlations and the contact geometry (coupling/).
+target_link_libraries(erodem_plugins PUBLIC erodem_field erodem_physics erodem_contact)
 target_compile_options(erodem_plugins PRIVATE -Wall -Wextra)
 if(ERODEM_VTK_SOURCES)
   set_source_files_properties(${ERODEM_VTK_SOURCES} PROPERTIES COMPILE_DEFINITIONS LAMMPS_VTK)

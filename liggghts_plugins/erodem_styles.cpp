@@ -5,6 +5,7 @@
 
 #include "command_reset_time.h"
 #include "fix_cfd_frozen.h"
+#include "fix_wall_gran_facet_merge.h"
 #include "fix_wear_siem.h"
 
 namespace erodem::plugins {
@@ -15,6 +16,9 @@ const std::vector<StyleEntry>& plugin_styles() {
                                             "(docs/fix_cfd_frozen.md)"),
       fix_style<FixWearSiem>("wear/siem", "SIEM shear-impact-energy wear per triangle of mesh walls "
                                           "(docs/fix_wear_siem.md)"),
+      replacing_stock(fix_style<FixWallGranFacetMerge>(
+          "wall/gran", "LIGGGHTS' granular wall; mesh facet edges merged into one contact "
+                       "(facet_merge_angle, docs/fix_wall_gran.md)")),
       command_style<CommandResetTime>("reset_time", "set the simulated time of the current step, "
                                                     "e.g. after read_restart (docs/erodem.md)"),
   };

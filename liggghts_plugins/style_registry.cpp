@@ -32,9 +32,11 @@ void insert(LAMMPS_NS::LAMMPS* lmp, Map& map, const StyleEntry& entry, Creator c
                             entry.name + "' has no creator (registry table error)";
     lmp->error->all(FLERR, msg.c_str());
   }
-  if (map.count(entry.name) != 0) {
+  if ((map.count(entry.name) != 0) != entry.replaces_stock) {
     const std::string msg = std::string("erodem: plugin ") + kind_name(entry.kind) + " '" +
-                            entry.name + "' would replace the LIGGGHTS style of that name";
+                            entry.name + (entry.replaces_stock
+                                              ? "' is to replace a LIGGGHTS style that does not exist"
+                                              : "' would replace the LIGGGHTS style of that name");
     lmp->error->all(FLERR, msg.c_str());
   }
   map[entry.name] = creator;
@@ -67,7 +69,8 @@ void print_plugin_styles(std::FILE* out) {
   if (plugin_styles().empty()) std::fprintf(out, "(none registered)\n");
   for (const StyleEntry& entry : plugin_styles()) {
     const std::string style = std::string(kind_name(entry.kind)) + " " + entry.name;
-    std::fprintf(out, "%-32s%s\n", style.c_str(), entry.summary);
+    std::fprintf(out, "%-32s%s%s\n", style.c_str(), entry.summary,
+                 entry.replaces_stock ? " [replaces LIGGGHTS' style]" : "");
   }
   std::fprintf(out, "\n");
 }

@@ -30,6 +30,8 @@ struct StyleEntry {
   StyleKind kind;
   const char* name;     // as typed in the input script, e.g. "cfd/frozen"
   const char* summary;  // one line for `erodem -h`
+  // true: the entry deliberately takes over the LIGGGHTS style of the same name (replacing_stock)
+  bool replaces_stock = false;
   // Exactly the creator matching `kind` is set.
   FixCreator fix = nullptr;
   ComputeCreator compute = nullptr;
@@ -81,11 +83,19 @@ StyleEntry command_style(const char* name, const char* summary) {
   return e;
 }
 
+// Marks an entry that replaces the LIGGGHTS style of its name (e.g. `fix wall/gran`, extended by
+// a subclass): without it a name clash is an error.
+inline StyleEntry replacing_stock(StyleEntry e) {
+  e.replaces_stock = true;
+  return e;
+}
+
 // The table (defined in erodem_styles.cpp).
 const std::vector<StyleEntry>& plugin_styles();
 
 // Inserts every table entry into lmp's style maps. A name that LIGGGHTS already defines is an
-// error (a plugin must not silently shadow a stock style).
+// error (a plugin must not silently shadow a stock style) unless the entry is replacing_stock,
+// which in turn must name a style LIGGGHTS has.
 void register_plugin_styles(LAMMPS_NS::LAMMPS* lmp);
 
 // `erodem -h`: LIGGGHTS' own help text on lmp->screen, then the plugin styles.

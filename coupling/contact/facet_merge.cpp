@@ -13,16 +13,10 @@ double merge_cosine(double merge_angle_deg) {
   return std::cos(merge_angle_deg * physics::kPi / 180.0);
 }
 
-namespace {
-
-// Deepest first; equal overlaps by triangle id, so the choice does not depend on the order in
-// which a rank happens to list its triangles.
-bool deeper(const FacetContact& a, const FacetContact& b) {
+bool deeper_first(const FacetContact& a, const FacetContact& b) {
   if (a.overlap != b.overlap) return a.overlap > b.overlap;
   return a.triangle < b.triangle;
 }
-
-} // namespace
 
 void merge_facet_contacts(const std::vector<FacetContact>& candidates, double cos_merge,
                           std::vector<int>& resolved_as) {
@@ -30,7 +24,7 @@ void merge_facet_contacts(const std::vector<FacetContact>& candidates, double co
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return deeper(candidates[a], candidates[b]); });
+            [&](int a, int b) { return deeper_first(candidates[a], candidates[b]); });
   resolved_as.assign(n, -1);
   std::vector<int> resolved; // in depth order
   for (int i : order) {
@@ -54,7 +48,7 @@ std::vector<int> resolved_contacts(const std::vector<FacetContact>& candidates, 
   for (int i = 0; i < static_cast<int>(candidates.size()); ++i)
     if (resolved_as[i] == i) out.push_back(i);
   std::sort(out.begin(), out.end(),
-            [&](int a, int b) { return deeper(candidates[a], candidates[b]); });
+            [&](int a, int b) { return deeper_first(candidates[a], candidates[b]); });
   return out;
 }
 

@@ -42,6 +42,10 @@ double merge_cosine(double merge_angle_deg);
 void merge_facet_contacts(const std::vector<FacetContact>& candidates, double cos_merge,
                           std::vector<int>& resolved_as);
 
+// The order in which candidates are merged and resolved: deeper first; equal overlaps by lower
+// triangle id, so the choice does not depend on the order in which a rank lists its triangles.
+bool deeper_first(const FacetContact& a, const FacetContact& b);
+
 // The contacts to resolve (indices into candidates), deepest first.
 std::vector<int> resolved_contacts(const std::vector<FacetContact>& candidates, double cos_merge);
 

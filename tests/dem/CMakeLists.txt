@@ -1,5 +1,5 @@
 # tests/dem: the dem and post stages of erodem-case (Python unittest, one ctest per module).
-#   contact_calibration: a 150 um sphere on the generated wall feels k_n = 2100 N/m and e = 0.8
+#   contact_calibration: a 150 um sphere on the generated wall (facet or valley edge) feels k_n = 2100 N/m, e = 0.8
 #   small_ubend: a coarse, short U-bend through every stage; particles leave, mass balance exact
 #   bad_params: named errors for bad [particles]/[dem] values
 set(ERODEM_DEM_TESTS test_contact_calibration test_small_ubend test_bad_params test_resume)

@@ -11,9 +11,10 @@ Expected values are computed here from the paper's Table 1 (docs/model.md: k_n =
 with the damped linear oscillator (textbook; Ting & Corkum, J. Eng. Mech. 1992 for eta(e)):
   eta = -2 ln e sqrt(m k / (ln^2 e + pi^2)),  t_c = pi / sqrt(k/m_eff - (eta / (2 m_eff))^2)
 with m_eff = m for the wall and m/2 for two equal spheres; within 1 % (pair e: 2 %, see there).
-A third check aims at a valley edge between two facets (the bottom line of the leg): there the
-sphere presses on both facets at once and the contact is stiffer (DESIGN.md's "twice kn" figure
-was measured this way); the test asserts that, so the calibration is known to be per facet.
+A third check aims at a valley edge between two facets (the bottom line of the leg): the sphere
+overlaps both facets, erodem's fix wall/gran resolves the deeper one only (facet_merge_angle,
+docs/fix_wall_gran.md), and the contact is the facet's, up to the tilt of the facets against the
+sphere's path (LIGGGHTS' stock loop resolved both: twice k_n, DESIGN.md's "twice kn" figure).
 """
 import math
 import os
@@ -164,21 +165,42 @@ class ContactCalibration(unittest.TestCase):
         self.assertAlmostEqual((t1 - t0) / tc, 1.0, delta=0.01)
         self.assertAlmostEqual(e / E, 1.0, delta=0.02)
 
-    def test_valley_edge_is_stiffer(self):
+    def test_valley_edge_like_a_facet(self):
         # the leg's bottom line z = -D/2 is a mesh edge (cells_around is a multiple of 4): a
-        # sphere falling on it touches the two facets beside it at once
+        # sphere falling on it overlaps the two facets beside it at once. erodem's fix wall/gran
+        # resolves only the deeper one (facet_merge_angle, docs/fix_wall_gran.md); LIGGGHTS'
+        # stock loop resolved both and the contact was stiffer (3.48 us and e = 0.730 at 10 m/s).
+        # The sphere now presses on one facet plane, tilted by alpha/2 against its path (alpha:
+        # the angle between the two facet normals), and the two planes take turns: along its path
+        # it feels k_n cos^2(alpha/2) and eta cos^2(alpha/2), hence a contact time of
+        # t_c / cos(alpha/2) (+1.96 % at this mesh's 22.5 deg) and e^cos(alpha/2) (+0.4 %).
         R = 0.5 * self.values["geometry.diameter"]
         r = 0.5 * DIAMETER
-        n = np.array([0.0, 0.0, -1.0])
-        start = np.array([-LEG_X, 0.0, -R + r + GAP_STEPS * SPEED * self.dt])
+        n = np.array([0.0, 0.0, 1.0])  # into the pipe
+        start = np.array([-LEG_X, 0.0, -R + r + (GAP_STEPS + 0.5) * SPEED * self.dt])
         steps = 2 * GAP_STEPS + 3 * int(expected_contact_time(MASS) / self.dt)
-        t, x, v = self.run_spheres("edge", [(start, SPEED * n)], steps)
-        dv = np.linalg.norm(np.diff(v[:, 0, :], axis=0), axis=1)
-        t_force = np.count_nonzero(dv > 1e-9) * self.dt
+        t, x, v = self.run_spheres("edge", [(start, -SPEED * n)], steps)
+        # the facets beside the bottom line there: the wall triangles near (x, z) = (-LEG_X, -R)
+        c = self.verts.mean(axis=1)
+        near = np.where((np.abs(c[:, 0] + LEG_X) < 0.01) & (c[:, 2] < -0.8 * R))[0]
+        unit = self.normals[near] / np.linalg.norm(self.normals[near], axis=1)[:, None]
+        dist = np.abs((x[:, 0, None, :] - self.verts[near][None, :, 0, :]) * unit[None]).sum(-1)
+        overlap = r - dist.min(axis=1)  # the faceted solid's overlap: nearest facet plane
+        half_alpha = math.acos(np.abs(unit[:, 2]).max())
+        t0, t1, nsteps = self.contact_window(t, overlap)
+        tc = expected_contact_time(MASS) / math.cos(half_alpha)
         e = -(v[-1, 0, :] @ n) / (v[0, 0, :] @ n)
-        print(f"valley edge: force acts {t_force:.4e} s, e = {e:.5f}")
-        self.assertLess(t_force, 0.85 * expected_contact_time(MASS))
-        self.assertLess(e, 0.78)
+        e_expected = E ** math.cos(half_alpha)
+        lateral = np.linalg.norm(v[-1, 0, :2])
+        print(f"valley edge (facets {2 * math.degrees(half_alpha):.2f} deg apart): contact "
+              f"{t1 - t0:.5e} s over {nsteps} steps (expected {tc:.5e} s), e = {e:.5f} "
+              f"(expected {e_expected:.5f}), sideways {lateral:.3e} m/s")
+        self.assertAlmostEqual((t1 - t0) / tc, 1.0, delta=0.01)
+        self.assertAlmostEqual(e / e_expected, 1.0, delta=0.01)
+        # the facets' sideways pushes cancel but for the last ones: a bang-bang in the valley
+        # leaves at most about two steps' sideways impulse, 2 k_n overlap_max sin(alpha/2) dt / m
+        kick = 2.0 * KN * overlap.max() * math.sin(half_alpha) * self.dt / MASS
+        self.assertLess(lateral, kick)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,86 @@
+// `fix ID group wall/gran ... [facet_merge_angle DEG]`: LIGGGHTS' granular wall with erodem's
+// facet-edge policy on mesh walls (docs/fix_wall_gran.md). erodem registers it under LIGGGHTS' own
+// name, so every `fix ... wall/gran` script gets the policy; `facet_merge_angle 0` is the stock
+// fix exactly (its own post_force_mesh runs).
+//
+// Why: a smooth wall meshed as flat facets has valley edges; a sphere there overlaps two facets
+// and the stock loop resolves both, i.e. twice k_n and gamma_n (measured on the generated pipe
+// wall: contact time -29 %, e 0.72 instead of 0.80). LIGGGHTS' mesh keyword `curvature` does not
+// fix it: it only skips a new face contact when a "coplanar" neighbour was handled earlier in the
+// same step's triangle order, so the result depends on the triangle numbering and keeps the first
+// facet rather than the deepest (docs/fix_wall_gran.md, "LIGGGHTS' curvature").
+//
+// What changes: post_force_mesh first collects every particle's candidate facet contacts of a
+// mesh (the stock closest-point test, resolveTriSphereContactBary), then resolves per particle
+// only those that contact::merge_facet_contacts keeps (the deepest of each group of normals
+// within the merge angle), each through the stock contact model (impl->compute_force), so every
+// LIGGGHTS contact model and every mesh module (fix wear/siem's, stress) sees one contact per
+// smooth wall. When the deepest facet of a merged contact changes (a particle sliding or rolling
+// across an edge), the new facet's contact takes over the history (tangential spring) of the
+// previous step's contact with the nearest normal (contact::continued_contact).
+//
+// State: none of its own; the contact history is LIGGGHTS' (fix contacthistory/mesh: migrates
+// with the particles, in restart files). Primitive walls are untouched.
+#pragma once
+
+#include <vector>
+
+#include "contact/facet_merge.h"
+#include "fix_wall_gran.h"
+
+namespace erodem::plugins {
+
+class FixWallGranFacetMerge : public LAMMPS_NS::FixWallGran {
+public:
+  // Facet merge angle when the keyword is not given [deg] (docs/fix_wall_gran.md, "Default").
+  static constexpr double kDefaultMergeAngle = 30.0;
+
+  FixWallGranFacetMerge(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
+
+  void init() override;
+
+protected:
+  void post_force_mesh(int vflag) override;
+
+private:
+  // The fix's arguments without `facet_merge_angle DEG` (which the stock parser would reject),
+  // kept alive while the base class parses them.
+  struct StrippedArgs {
+    std::vector<char*> argv;
+    double merge_angle = kDefaultMergeAngle;
+    bool given = false;
+    const char* bad_value = nullptr; // non-numeric or missing value, reported after construction
+  };
+  static StrippedArgs strip_merge_keyword(int narg, char** arg);
+  FixWallGranFacetMerge(LAMMPS_NS::LAMMPS* lmp, StrippedArgs&& args);
+
+  // One candidate contact of a particle with a triangle of the current mesh.
+  struct Candidate {
+    int particle;  // local atom index
+    int triangle;  // local (owned or ghost) triangle index
+    double deltan; // distance - radius [m] (< 0: overlap)
+    double delta[3]; // centre -> closest point [m]
+    double bary[3];
+    int barysign;  // 7: face contact
+  };
+  void collect_candidates(int iMesh);
+  void resolve_particle(int iMesh, const Candidate* first, int n);
+  void resolve(int iMesh, const Candidate& c, double* history);
+
+  double merge_angle_;     // [deg]; 0: off
+  double cos_merge_;       // > 1 when off
+  bool logged_ = false;
+
+  // Scratch, reused every step.
+  std::vector<Candidate> candidates_;
+  std::vector<erodem::contact::FacetContact> facets_;
+  std::vector<int> resolved_as_;
+  std::vector<int> resolved_;
+  std::vector<int> previous_slot_;
+  std::vector<erodem::contact::Vec3> previous_normal_;
+  std::vector<bool> previous_free_;
+  // One contact's data for the contact model, reused like the stock loop's.
+  LIGGGHTS::ContactModels::SurfacesIntersectData sidata_;
+};
+
+} // namespace erodem::plugins
