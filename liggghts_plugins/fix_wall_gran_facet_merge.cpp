@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -74,8 +75,10 @@ FixWallGranFacetMerge::FixWallGranFacetMerge(LAMMPS_NS::LAMMPS* lmp, StrippedArg
     error->all(FLERR, msg.c_str());
   }
   if (!(merge_angle_ >= 0.0 && merge_angle_ < kMaxMergeAngle)) {
-    const std::string msg = std::string("fix wall/gran: ") + kKeyword + " " +
-                            std::to_string(merge_angle_) + " is out of range; " + allowed;
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", merge_angle_);
+    const std::string msg = std::string("fix wall/gran: ") + kKeyword + " " + value +
+                            " is out of range; " + allowed;
     error->all(FLERR, msg.c_str());
   }
   if (args.given && !is_mesh_wall()) {

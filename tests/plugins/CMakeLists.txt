@@ -23,3 +23,4 @@ foreach(check relax_stokes relax_schiller settling outside shear_lift magnus spi
 endforeach()
 
 add_subdirectory(wear_siem)  # fix wear/siem
+add_subdirectory(wall_gran_facets)  # fix wall/gran facet edges
