@@ -18,13 +18,11 @@ sphere's path (LIGGGHTS' stock loop resolved both: twice k_n, DESIGN.md's "twice
 """
 import math
 import os
-import sys
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(__file__))
-import dem_util as du  # noqa: E402
+import dem_util as du
 
 KN = 2100.0            # N/m, paper Table 1
 E = 0.8                # -, paper Table 1
