@@ -25,10 +25,11 @@ add_custom_target(erodem_model_styles DEPENDS ${ERODEM_MODEL_STYLE_HEADERS})
 
 # --- plugin library --------------------------------------------------------------------------------
 # Every style is a <kind>_<name>.{h,cpp} pair (plus any helper sources) in this directory: all
-# *.cpp except the executable's main go into the library, so adding a style needs no edit here.
+# *.cpp except the executable's own two go into the library, so adding a style needs no edit here.
 file(GLOB ERODEM_STYLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM ERODEM_STYLE_SOURCES
      ${CMAKE_CURRENT_SOURCE_DIR}/erodem_main.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/error_without_tips.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/style_registry.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/erodem_styles.cpp)
 # Sources that include LIGGGHTS' VTK dump headers (none yet) go here, they need -DLAMMPS_VTK.
@@ -56,6 +57,8 @@ foreach(flag SUPERQUADRIC_ACTIVE_FLAG NONSPHERICAL_ACTIVE_FLAG LIGGGHTS_DEBUG)
 endforeach()
 
 # --- the executable --------------------------------------------------------------------------------
-add_executable(erodem erodem_main.cpp)
-target_link_libraries(erodem PRIVATE erodem_plugins)
+# error_without_tips.cpp replaces LIGGGHTS' error functions by symbol interposition: it must be
+# in the executable itself (see the file).
+add_executable(erodem erodem_main.cpp error_without_tips.cpp)
+target_link_libraries(erodem PRIVATE erodem_plugins ${CMAKE_DL_LIBS})
 target_compile_options(erodem PRIVATE -Wall -Wextra)

@@ -13,12 +13,9 @@
 // output columns are fix property/atom vectors, so they migrate with the particle and restart.
 #include "fix_cfd_frozen.h"
 
-#include <cerrno>
-#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,127 +40,63 @@ namespace {
 using erodem::physics::Vec3;
 constexpr const char* kStyle = "fix cfd/frozen";
 
-// --- keywords: declared once, driving parsing, error text and the doc page's table --------------
-struct Keyword {
-  const char* name;
-  std::vector<std::string> choices;  // allowed words; empty: a value of `kind`
-  const char* kind;                  // "path", "positive number" or "positive integer"
-  const char* units;
-  const char* default_value;
-  const char* help;
-};
-
-std::vector<std::string> drag_choices() {
-  std::vector<std::string> names;
-  for (const auto& law : erodem::physics::kDragLawNames) names.emplace_back(law.name);
-  names.emplace_back("off");
-  return names;
-}
-
-const std::vector<Keyword>& keywords() {
-  static const std::vector<Keyword> table = {
-      {"file", {}, "path", "", "(required)", "field.h5 written by foam2h5"},
-      {"drag", drag_choices(), "", "", "difelice", "drag law (Di Felice eqs. 11-13 at gas fraction 1)"},
-      {"lift", {"saffman_mei", "off"}, "", "", "saffman_mei", "shear lift (eqs. 15-19)"},
-      {"magnus", {"oesterle_dinh", "off"}, "", "", "oesterle_dinh", "rotation lift (eqs. 20-23)"},
-      {"buoyancy", {"yes", "no"}, "", "", "yes", "-V rho_f g with g of fix gravity (eq. 24)"},
-      {"torque", {"rubinow_keller", "off"}, "", "", "rubinow_keller", "fluid torque (eqs. 25-26)"},
-      {"rho", {}, "positive number", "kg/m3", "from the file", "gas density"},
-      {"mu", {}, "positive number", "Pa s", "from the file", "gas dynamic viscosity"},
-      {"every", {}, "positive integer", "", "1", "steps between evaluations of the gas forces"},
-  };
-  return table;
-}
-
-std::string join(const std::vector<std::string>& words) {
-  std::string out;
-  for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
-  return out;
-}
-
-std::string allowed(const Keyword& k) {
-  if (!k.choices.empty()) return "valid: " + join(k.choices);
-  return std::string("must be a ") + k.kind + (*k.units ? std::string(" [") + k.units + "]" : "");
-}
-
 std::string num(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", x);
   return buf;
 }
 
-[[noreturn]] void fail(const std::string& what) {
-  throw std::invalid_argument(std::string(kStyle) + ": " + what);
+// "off" or a law of physics::kDragLawNames.
+constexpr const char* kDragOff = "off";
+
+std::vector<std::string> drag_choices() {
+  std::vector<std::string> names;
+  for (const auto& law : erodem::physics::kDragLawNames) names.emplace_back(law.name);
+  names.emplace_back(kDragOff);
+  return names;
 }
 
-double positive_number(const Keyword& k, const char* text) {
-  char* end = nullptr;
-  const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(value) || value <= 0)
-    fail(std::string(k.name) + " '" + text + "' invalid; " + allowed(k));
-  return value;
-}
-
-int positive_integer(const Keyword& k, const char* text) {
-  char* end = nullptr;
-  errno = 0;
-  const long value = std::strtol(text, &end, 10);
-  if (end == text || *end != '\0' || errno != 0 || value < 1 || value > INT_MAX)
-    fail(std::string(k.name) + " '" + text + "' invalid; " + allowed(k));
-  return static_cast<int>(value);
+std::optional<erodem::physics::DragLaw> drag_law(const std::string& name) {
+  for (const auto& law : erodem::physics::kDragLawNames)
+    if (name == law.name) return law.law;
+  return std::nullopt;  // "off": the table allows nothing else
 }
 
 }  // namespace
 
-CfdFrozenOptions parse_cfd_frozen_options(int narg, char** arg) {
-  CfdFrozenOptions o;
-  std::vector<std::string> seen;
-  for (int i = 0; i < narg; i += 2) {
-    const std::string name = arg[i];
-    const Keyword* k = nullptr;
-    for (const auto& candidate : keywords())
-      if (name == candidate.name) k = &candidate;
-    if (k == nullptr) {
-      std::vector<std::string> names;
-      for (const auto& candidate : keywords()) names.emplace_back(candidate.name);
-      fail("unknown keyword '" + name + "'; valid: " + join(names));
-    }
-    if (i + 1 >= narg) fail("keyword '" + name + "' needs a value; " + allowed(*k));
-    for (const auto& s : seen)
-      if (s == name) fail("keyword '" + name + "' given twice");
-    seen.push_back(name);
-
-    const std::string value = arg[i + 1];
-    if (!k->choices.empty()) {
-      bool ok = false;
-      for (const auto& c : k->choices) ok = ok || c == value;
-      if (!ok) fail(name + " '" + value + "' unknown; " + allowed(*k));
-    }
-    if (name == "file") {
-      o.file = value;
-    } else if (name == "drag") {
-      o.drag = value == "off" ? CfdFrozenOptions::Drag::Off
-             : value == "schiller_naumann" ? CfdFrozenOptions::Drag::SchillerNaumann
-                                           : CfdFrozenOptions::Drag::DiFelice;
-    } else if (name == "lift") {
-      o.lift = value != "off";
-    } else if (name == "magnus") {
-      o.magnus = value != "off";
-    } else if (name == "buoyancy") {
-      o.buoyancy = value == "yes";
-    } else if (name == "torque") {
-      o.torque = value != "off";
-    } else if (name == "rho") {
-      o.rho = positive_number(*k, arg[i + 1]);
-    } else if (name == "mu") {
-      o.mu = positive_number(*k, arg[i + 1]);
-    } else if (name == "every") {
-      o.every = positive_integer(*k, arg[i + 1]);
-    }
-  }
-  if (o.file.empty())
-    fail("keyword 'file' is required (fix ID group cfd/frozen file FIELD.h5 [keyword value ...])");
-  return o;
+// --- keywords: declared once, driving parsing, error text, erodem -h and the doc page's table -----
+const KeywordTable<CfdFrozenOptions>& FixCfdFrozen::keywords() {
+  using O = CfdFrozenOptions;
+  static const KeywordTable<CfdFrozenOptions> table(
+      kStyle,
+      {
+          {{"file", {path("PATH")}, "-", "", "field.h5 written by foam2h5", true},
+           [](O& o, const Values& v) { o.file = v[0].word; }},
+          {{"drag", {choice(drag_choices())}, "-", "difelice",
+            "drag law (Di Felice eqs. 11-13 at gas fraction 1)"},
+           [](O& o, const Values& v) { o.drag = drag_law(v[0].word); }},
+          {{"lift", {choice({"saffman_mei", "off"})}, "-", "saffman_mei",
+            "shear (Saffman) lift with Mei's correction (eqs. 15-19)"},
+           [](O& o, const Values& v) { o.lift = v[0].word != "off"; }},
+          {{"magnus", {choice({"oesterle_dinh", "off"})}, "-", "oesterle_dinh",
+            "rotation (Magnus) lift (eqs. 20-23)"},
+           [](O& o, const Values& v) { o.magnus = v[0].word != "off"; }},
+          {{"buoyancy", {choice({"yes", "no"})}, "-", "yes",
+            "buoyancy -V rho_f g, g of the fix gravity (eq. 24)"},
+           [](O& o, const Values& v) { o.buoyancy = v[0].word == "yes"; }},
+          {{"torque", {choice({"rubinow_keller", "off"})}, "-", "rubinow_keller",
+            "fluid torque on the particle's spin (eqs. 25-26)"},
+           [](O& o, const Values& v) { o.torque = v[0].word != "off"; }},
+          {{"rho", {positive("R")}, "kg/m3", "", "gas density", false, "from the file"},
+           [](O& o, const Values& v) { o.rho = v[0].number; }},
+          {{"mu", {positive("M")}, "Pa s", "", "gas dynamic viscosity", false,
+            "from the file (rho nu)"},
+           [](O& o, const Values& v) { o.mu = v[0].number; }},
+          {{"every", {integer_at_least("N", 1)}, "-", "1",
+            "re-evaluate the gas forces on steps that are multiples of N, hold them in between"},
+           [](O& o, const Values& v) { o.every = static_cast<int>(v[0].integer); }},
+      });
+  return table;
 }
 
 // --------------------------------------------------------------------------------------------------
@@ -171,8 +104,8 @@ CfdFrozenOptions parse_cfd_frozen_options(int narg, char** arg) {
 FixCfdFrozen::FixCfdFrozen(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
     : LAMMPS_NS::Fix(lmp, narg, arg) {
   try {
-    options_ = parse_cfd_frozen_options(narg - 3, arg + 3);
-  } catch (const std::invalid_argument& e) {
+    options_ = keywords().parse(narg - 3, arg + 3);
+  } catch (const KeywordError& e) {
     error->all(FLERR, e.what());
   }
   try {
@@ -181,8 +114,8 @@ FixCfdFrozen::FixCfdFrozen(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
     error->all(FLERR, (std::string(kStyle) + ": " + e.what()).c_str());
   }
 
-  rho_ = options_.rho > 0 ? options_.rho : field_->density();
-  mu_ = options_.mu > 0 ? options_.mu : field_->viscosity();
+  rho_ = options_.rho.value_or(field_->density());
+  mu_ = options_.mu.value_or(field_->viscosity());
   if (!(rho_ > 0) || !(mu_ > 0))
     error->all(FLERR, (std::string(kStyle) + ": gas density and viscosity must be positive (file " +
                        options_.file + " gives rho = " + num(field_->density()) +
@@ -284,12 +217,10 @@ void FixCfdFrozen::init() {
 
 void FixCfdFrozen::log_settings() const {
   if (comm->me != 0) return;
-  const char* drag = options_.drag == CfdFrozenOptions::Drag::Off ? "off"
-                     : options_.drag == CfdFrozenOptions::Drag::SchillerNaumann ? "schiller_naumann"
-                                                                                 : "difelice";
+  const char* drag = options_.drag ? erodem::physics::drag_law_name(*options_.drag) : kDragOff;
   char gas[160];
   std::snprintf(gas, sizeof gas, "rho = %.6g kg/m3 (%s), mu = %.6g Pa s (%s)", rho_,
-                options_.rho > 0 ? "given" : "file", mu_, options_.mu > 0 ? "given" : "file");
+                options_.rho ? "given" : "file", mu_, options_.mu ? "given" : "file");
   const std::string text =
       std::string(kStyle) + " " + id + ": " + field_->source() + "; " + gas + "; drag " + drag +
       ", lift " + (options_.lift ? "saffman_mei" : "off") + ", magnus " +
@@ -337,14 +268,9 @@ void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s, double* held) {
   const Vec3 rotation =
       spin ? 0.5 * gas.vorticity - Vec3{atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]}
            : Vec3{0, 0, 0};
-  const auto law = options_.drag == CfdFrozenOptions::Drag::SchillerNaumann
-                       ? ph::DragLaw::SchillerNaumann
-                       : ph::DragLaw::DiFelice;
-
   const Vec3 zero{0.0, 0.0, 0.0};
-  const Vec3 drag = options_.drag == CfdFrozenOptions::Drag::Off
-                        ? zero
-                        : ph::drag_force(law, slip, d, rho_, mu_, alpha);
+  const Vec3 drag =
+      options_.drag ? ph::drag_force(*options_.drag, slip, d, rho_, mu_, alpha) : zero;
   const Vec3 lift =
       options_.lift ? ph::saffman_mei_lift_force(slip, gas.vorticity, d, rho_, mu_, alpha) : zero;
   const Vec3 magnus =

@@ -14,11 +14,14 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "fix.h"
 #include "frozen_field.h"
+#include "physics/drag.h"
 #include "physics/vec3.h"
+#include "style_keywords.h"
 
 namespace LAMMPS_NS {
 class FixGravity;
@@ -27,26 +30,25 @@ class FixPropertyAtom;
 
 namespace erodem::plugins {
 
-// The parsed keywords of one fix cfd/frozen (defaults as documented).
+// The parsed keywords of one fix cfd/frozen. No defaults here: they are in the keyword table
+// (FixCfdFrozen::keywords(), fix_cfd_frozen.cpp), which fills every field.
 struct CfdFrozenOptions {
-  enum class Drag { DiFelice, SchillerNaumann, Off };
   std::string file;
-  Drag drag = Drag::DiFelice;
-  bool lift = true;       // saffman_mei
-  bool magnus = true;     // oesterle_dinh
-  bool buoyancy = true;
-  bool torque = true;     // rubinow_keller
-  double rho = -1;        // gas density [kg/m3]; < 0: from the file
-  double mu = -1;         // gas dynamic viscosity [Pa s]; < 0: from the file
-  int every = 1;          // re-evaluate the gas forces on steps that are multiples of this
+  std::optional<erodem::physics::DragLaw> drag;  // empty: drag off
+  bool lift;                     // saffman_mei
+  bool magnus;                   // oesterle_dinh
+  bool buoyancy;
+  bool torque;                   // rubinow_keller
+  std::optional<double> rho;     // gas density [kg/m3]; empty: from the file
+  std::optional<double> mu;      // gas dynamic viscosity [Pa s]; empty: from the file
+  int every;                     // re-evaluate the gas forces on steps that are multiples of this
 };
-
-// Parses the keyword/value pairs after the style name; throws std::invalid_argument with the
-// one-line error text (naming the keyword, the value and what is allowed).
-CfdFrozenOptions parse_cfd_frozen_options(int narg, char** arg);
 
 class FixCfdFrozen : public LAMMPS_NS::Fix {
  public:
+  // The keywords after the style name: parsing, errors, `erodem -h`, docs/fix_cfd_frozen.md.
+  static const KeywordTable<CfdFrozenOptions>& keywords();
+
   FixCfdFrozen(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
   ~FixCfdFrozen() override;
 

@@ -68,6 +68,10 @@ void print_plugin_styles(std::FILE* out) {
   for (const StyleEntry& entry : plugin_styles()) {
     const std::string style = std::string(kind_name(entry.kind)) + " " + entry.name;
     std::fprintf(out, "%-32s%s\n", style.c_str(), entry.summary);
+    if (entry.keywords != nullptr) {
+      print_keyword_table(out, *entry.keywords(), "    ");
+      std::fprintf(out, "\n");
+    }
   }
   std::fprintf(out, "\n");
 }

@@ -1,14 +1,17 @@
 // erodem's plugin-style registry: what a style entry is, and how the table in erodem_styles.cpp is
 // put into a running LIGGGHTS instance.
 //
-// A style entry is {kind, name, creator, one-line summary}. The table itself lives in
+// A style entry is {kind, name, creator, one-line summary, keyword table}. The table itself lives in
 // erodem_styles.cpp (one line per style); register_plugin_styles() inserts every entry into the
 // matching LIGGGHTS style map, so the input-script commands `fix`, `compute`, `pair_style` and
 // plugin commands find them exactly like compiled-in styles.
 #pragma once
 
 #include <cstdio>
+#include <type_traits>
 #include <vector>
+
+#include "style_keywords.h"
 
 namespace LAMMPS_NS {
 class LAMMPS;
@@ -30,6 +33,8 @@ struct StyleEntry {
   StyleKind kind;
   const char* name;     // as typed in the input script, e.g. "cfd/frozen"
   const char* summary;  // one line for `erodem -h`
+  // The style's keyword table (style_keywords.h), for `erodem -h`; null if it has none.
+  const std::vector<KeywordSpec>* (*keywords)() = nullptr;
   // Exactly the creator matching `kind` is set.
   FixCreator fix = nullptr;
   ComputeCreator compute = nullptr;
@@ -56,28 +61,43 @@ void run_command(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
   command.command(narg, arg);
 }
 
+// A style class with `static const KeywordTable<...>& keywords()` brings its table along.
+template <typename T, typename = void> struct has_keywords : std::false_type {};
+template <typename T>
+struct has_keywords<T, std::void_t<decltype(T::keywords().specs())>> : std::true_type {};
+template <typename T> const std::vector<KeywordSpec>* keyword_specs() {
+  return &T::keywords().specs();
+}
+template <typename T> void attach_keywords(StyleEntry& e) {
+  if constexpr (has_keywords<T>::value) e.keywords = &keyword_specs<T>;
+}
+
 template <typename T>
 StyleEntry fix_style(const char* name, const char* summary) {
   StyleEntry e{StyleKind::Fix, name, summary};
   e.fix = &create_fix<T>;
+  attach_keywords<T>(e);
   return e;
 }
 template <typename T>
 StyleEntry compute_style(const char* name, const char* summary) {
   StyleEntry e{StyleKind::Compute, name, summary};
   e.compute = &create_compute<T>;
+  attach_keywords<T>(e);
   return e;
 }
 template <typename T>
 StyleEntry pair_style(const char* name, const char* summary) {
   StyleEntry e{StyleKind::Pair, name, summary};
   e.pair = &create_pair<T>;
+  attach_keywords<T>(e);
   return e;
 }
 template <typename T>
 StyleEntry command_style(const char* name, const char* summary) {
   StyleEntry e{StyleKind::Command, name, summary};
   e.command = &run_command<T>;
+  attach_keywords<T>(e);
   return e;
 }
 
@@ -91,7 +111,7 @@ void register_plugin_styles(LAMMPS_NS::LAMMPS* lmp);
 // `erodem -h`: LIGGGHTS' own help text on lmp->screen, then the plugin styles.
 void print_help(LAMMPS_NS::LAMMPS* lmp);
 
-// The plugin-style section of the help text.
+// The plugin-style section of the help text: each style's summary and keyword table.
 void print_plugin_styles(std::FILE* out);
 
 const char* kind_name(StyleKind kind);

@@ -133,6 +133,13 @@ struct DragLawName {
 constexpr DragLawName kDragLawNames[] = {{"difelice", DragLaw::DiFelice},
                                          {"schiller_naumann", DragLaw::SchillerNaumann}};
 
+// The name of a law as users type it (kDragLawNames).
+inline const char* drag_law_name(DragLaw law) {
+  for (const DragLawName& entry : kDragLawNames)
+    if (entry.law == law) return entry.name;
+  return "?";
+}
+
 // Spherical drag force by law (voidage only used by Di Felice).
 inline Vec3 drag_force(DragLaw law, const Vec3& slip, double d, double rho_f, double mu_f,
                        double alpha = 1.0, double voidage = 1.0) {

@@ -8,6 +8,18 @@ foreach(check stock mpi help)
   set_tests_properties(plugins_erodem_${check} PROPERTIES LABELS fast TIMEOUT 120)
 endforeach()
 
+# The plugin styles' keyword tables vs their doc pages (docs/<kind>_<name>.md).
+add_executable(print_style_keywords print_style_keywords.cpp)
+target_link_libraries(print_style_keywords PRIVATE erodem_plugins)
+add_test(NAME plugins_style_keywords_doc
+         COMMAND ${ERODEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/style_keywords_doc.py
+                 --print-keywords $<TARGET_FILE:print_style_keywords>
+                 --docs ${PROJECT_SOURCE_DIR}/docs)
+set_tests_properties(plugins_style_keywords_doc PROPERTIES LABELS fast TIMEOUT 60)
+
+# rand() = 1 for LD_PRELOAD: forces LIGGGHTS' random "tip of the day" after an error line.
+add_library(rand_returns_one MODULE rand_returns_one.c)
+
 # Synthetic linear gas fields (uniform flow + simple shear) for the fix cfd/frozen tests.
 add_executable(make_box_field make_box_field.cpp)
 target_link_libraries(make_box_field PRIVATE erodem_field)
@@ -15,10 +27,11 @@ target_link_libraries(make_box_field PRIVATE erodem_field)
 # fix cfd/frozen: single particles in those fields vs analytic / independently computed solutions.
 set(ERODEM_CFD_FROZEN_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/cfd_frozen_checks.py)
 foreach(check relax_stokes relax_schiller settling outside shear_lift magnus spin_decay mpi restart
-              every_relax every_mpi every_restart errors doc)
+              every_relax every_mpi every_restart errors corrupt_file)
   add_test(NAME plugins_cfd_frozen_${check}
            COMMAND ${ERODEM_PYTHON} ${ERODEM_CFD_FROZEN_CHECKS} ${check} --erodem $<TARGET_FILE:erodem>
-                   --make-field $<TARGET_FILE:make_box_field> --mpirun ${MPIEXEC_EXECUTABLE})
+                   --make-field $<TARGET_FILE:make_box_field> --mpirun ${MPIEXEC_EXECUTABLE}
+                   --liggghts ${ERODEM_STOCK_LIGGGHTS} --rand-shim $<TARGET_FILE:rand_returns_one>)
   set_tests_properties(plugins_cfd_frozen_${check} PROPERTIES LABELS fast TIMEOUT 120)
 endforeach()
 

@@ -34,14 +34,19 @@ the correlations written out again in this file (not by calling erodem's physics
   every_mpi         `every 7`: the mpi check (held forces migrate with the particle).
   every_restart     `every 7`: the restart check with N = 500 (not a multiple of 7).
   errors            bad input: each error message names the keyword/value/file and what is allowed.
-  doc               the keyword table of docs/fix_cfd_frozen.md matches the one in the code.
+  corrupt_file      a truncated field.h5: the full output of erodem is LIGGGHTS' start-up lines
+                    and ONE error line naming the style and the file, nothing on stderr, exit 1,
+                    also when rand() is forced to 1 (LD_PRELOAD rand_returns_one.c), which makes
+                    the stock liggghts print its "tip of the day" line of freed memory after
+                    every error (shown here on a stock error; erodem suppresses it,
+                    liggghts_plugins/error_without_tips.cpp).
+(The keyword table of docs/fix_cfd_frozen.md vs the code's: style_keywords_doc.py.)
 
 Tolerances: 0.5 % of the velocity scale (issue 3); measured deviations are printed.
 """
 import argparse
 import math
 import os
-import re
 import subprocess
 import sys
 import tempfile
@@ -340,10 +345,10 @@ def check_errors(args, tmp):
         ("file %s drag difelic" % good,
          ["drag 'difelic' unknown; valid: difelice, schiller_naumann, off"]),
         ("file %s lift" % good, ["keyword 'lift' needs a value; valid: saffman_mei, off"]),
-        ("file %s mu -1.8e-5" % good, ["mu '-1.8e-5' invalid; must be a positive number [Pa s]"]),
+        ("file %s mu -1.8e-5" % good, ["mu '-1.8e-5' invalid; must be a number > 0 [Pa s]"]),
         ("file %s drag off drag difelice" % good, ["keyword 'drag' given twice"]),
-        ("file %s every 0" % good, ["every '0' invalid; must be a positive integer"]),
-        ("file %s every 2.5" % good, ["every '2.5' invalid; must be a positive integer"]),
+        ("file %s every 0" % good, ["every '0' invalid; must be an integer >= 1"]),
+        ("file %s every 2.5" % good, ["every '2.5' invalid; must be an integer >= 1"]),
         ("drag off", ["keyword 'file' is required"]),
         ("file %s" % missing, [missing]),
         ("file %s" % novort, ["lift saffman_mei needs the gas vorticity", novort]),
@@ -481,46 +486,55 @@ def check_restart(args, tmp, hold=1):
           "before entering the gas" % (worst, full["cfd[8]"][-1]))
 
 
-def check_doc(args, tmp):
-    """docs/fix_cfd_frozen.md's keyword table = the keyword table in fix_cfd_frozen.cpp."""
-    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    code = open(os.path.join(repo, "liggghts_plugins", "fix_cfd_frozen.cpp")).read()
-    drag_h = open(os.path.join(repo, "coupling", "physics", "drag.h")).read()
-    doc = open(os.path.join(repo, "docs", "fix_cfd_frozen.md")).read()
-    rows = re.findall(r'\{"(\w+)",\s*(\{[^}]*\}|\w+\(\)),\s*"([^"]*)",\s*"([^"]*)",\s*"([^"]*)"',
-                      code)
-    if len(rows) < 8:
-        sys.exit("FAIL doc: could not read the keyword table from fix_cfd_frozen.cpp (%d rows)"
-                 % len(rows))
-    doc_rows = {}
-    syntax = doc[doc.index("## Syntax"):doc.index("## Examples")]
-    for line in syntax.splitlines():
-        cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if len(cells) == 5 and cells[0].startswith("`"):
-            doc_rows[cells[0].strip("`")] = cells
-    problems = []
-    for name, choices, kind, units, default in rows:
-        if choices == "drag_choices()":
-            words = re.findall(r'\{"(\w+)", DragLaw::', drag_h) + ["off"]
-        else:
-            words = re.findall(r'"([^"]+)"', choices)
-        cells = doc_rows.get(name)
-        if cells is None:
-            problems.append("keyword %s missing from the doc table" % name)
-            continue
-        for w in words:
-            if "`%s`" % w not in cells[1]:
-                problems.append("%s: value %s not in the doc" % (name, w))
-        if (units or "-") != cells[2]:
-            problems.append("%s: units %r in code, %r in the doc" % (name, units, cells[2]))
-        if not cells[4].replace("`", "").startswith(default):
-            problems.append("%s: default %r in code, %r in the doc" % (name, default, cells[4]))
-    extra = set(doc_rows) - {r[0] for r in rows}
-    if extra:
-        problems.append("doc lists keywords the code does not have: %s" % sorted(extra))
-    if problems:
-        sys.exit("FAIL doc: " + "; ".join(problems))
-    print("OK doc: %d keywords, values, units and defaults agree" % len(rows))
+def check_corrupt_file(args, tmp):
+    """The full output of a run whose field file is truncated: one error line, nothing after it."""
+    good = make_field(args, tmp, "whole.h5", (-0.001, -0.001, -0.001, 0.011, 0.011, 0.011))
+    data = open(good, "rb").read()
+    truncated = os.path.join(tmp, "truncated.h5")
+    # Past the superblock (the file is recognised as HDF5) but cut: H5Fopen fails.
+    with open(truncated, "wb") as f:
+        f.write(data[:len(data) * 3 // 4])
+    script = ("atom_style granular\natom_modify map array\nboundary p p p\nnewton off\n"
+              "units si\nregion box block 0 0.01 0 0.01 0 0.01 units box\ncreate_box 1 box\n"
+              "fix cfd all cfd/frozen file truncated.h5\n")
+    with open(os.path.join(tmp, "in.corrupt"), "w") as f:
+        f.write(script)
+    expected_error = ("ERROR: fix cfd/frozen: truncated.h5: cannot open HDF5 file (truncated or "
+                      "corrupt?)")
+    forced = dict(os.environ, **MPI_ENV, LD_PRELOAD=args.rand_shim)
+
+    def output(cmd, env):
+        proc = subprocess.run(cmd, cwd=tmp, env=env, capture_output=True, timeout=120)
+        return proc.returncode, proc.stdout.decode("utf-8", "replace"), \
+            proc.stderr.decode("utf-8", "replace")
+
+    # The shim works: stock liggghts on a stock error prints the extra line with it.
+    stock_in = os.path.join(tmp, "in.stock_error")
+    with open(stock_in, "w") as f:
+        f.write("units si\nfix 1 all no_such_style\n")
+    rc, out, err = output([args.liggghts, "-in", stock_in, "-log", "none"], forced)
+    lines = out.splitlines()
+    at = [i for i, l in enumerate(lines) if l.startswith("ERROR")]
+    if rc == 0 or len(at) != 1 or at[0] + 1 >= len(lines):
+        sys.exit("FAIL corrupt_file: with rand() = 1 stock liggghts should print a line after its "
+                 "ERROR line (the shim does not reach LIGGGHTS' tip of the day); got %r" % out)
+    print("OK: stock liggghts with rand() = 1 prints after its error line: %r"
+          % lines[at[0] + 1][:40])
+
+    for label, env in (("normal", dict(os.environ, **MPI_ENV)), ("rand() = 1", forced)):
+        for attempt in range(3):
+            rc, out, err = output([args.erodem, "-in", "in.corrupt", "-log", "none"], env)
+            lines = out.splitlines()
+            errors = [l for l in lines if "ERROR" in l]
+            ok = (rc == 1 and err == "" and len(errors) == 1 and lines[-1] == errors[0]
+                  and errors[0].startswith(expected_error) and lines[0].startswith("LIGGGHTS (")
+                  and len(lines) == 4)
+            if not ok:
+                sys.exit("FAIL corrupt_file (%s): exit %d, stdout %r, stderr %r; expected the "
+                         "start-up lines and one last line %r..." % (label, rc, out, err,
+                                                                     expected_error))
+        print("OK corrupt_file (%s, 3 runs): exit 1, stderr empty, stdout ends with the one "
+              "error line: %s" % (label, errors[0]))
 
 
 CHECKS = {"relax_stokes": check_relax_stokes, "relax_schiller": check_relax_schiller,
@@ -529,7 +543,8 @@ CHECKS = {"relax_stokes": check_relax_stokes, "relax_schiller": check_relax_schi
           "every_restart": lambda a, t: check_restart(a, t, hold=7),
           "settling": check_settling, "outside": check_outside, "mpi": check_mpi,
           "errors": check_errors, "shear_lift": check_shear_lift, "magnus": check_magnus,
-          "spin_decay": check_spin_decay, "restart": check_restart, "doc": check_doc}
+          "spin_decay": check_spin_decay, "restart": check_restart,
+          "corrupt_file": check_corrupt_file}
 
 
 def main():
@@ -538,6 +553,8 @@ def main():
     p.add_argument("--erodem", required=True)
     p.add_argument("--make-field", required=True, dest="make_field")
     p.add_argument("--mpirun", default="mpirun")
+    p.add_argument("--liggghts", default="/usr/bin/liggghts")
+    p.add_argument("--rand-shim", dest="rand_shim", help="rand_returns_one.so (corrupt_file)")
     args = p.parse_args()
     args.erodem = os.path.abspath(args.erodem)
     args.make_field = os.path.abspath(args.make_field)
