@@ -108,29 +108,52 @@ void MeshModuleSiem::pre_force(int) {
 bool MeshModuleSiem::contact_begins(int ip) {
   if (contact_state_ == nullptr) return false;
   // Steps are stored as doubles: exact for any step count below 2^53.
-  double& last_touch = contact_state_->array_atom[ip][kStateStep];
+  double& last_touch = contact_state_->array_atom[ip][kStateLastTouch];
   const auto now = static_cast<double>(update->ntimestep);
   const bool begins = last_touch != now && last_touch != now - 1.0;
   last_touch = now;
   return begins;
 }
 
-Vec3 MeshModuleSiem::step_mean_force(int ip, int iTri, const Vec3& f_t, bool begins) {
+long MeshModuleSiem::take_slot_overflows() {
+  const long n = slot_overflows_;
+  slot_overflows_ = 0;
+  return n;
+}
+
+Vec3 MeshModuleSiem::step_mean_force(int ip, int iTri, const Vec3& f_t) {
   // F(n+1) . v(n+1/2) dt over-counts the tangential spring's work by k_t |dxi|^2/2 per step (a
   // first-order error: +7 % at 70 steps per contact in the 45-degree test); the mean of the
-  // previous and this step's force makes it the trapezoidal rule. Falls back to this step's
-  // force at the first step of a contact and when the previous record is another triangle's.
+  // previous and this step's force of the same contact makes it the trapezoidal rule. Falls back
+  // to this step's force at the first step of a contact (no record of the previous step).
   if (contact_state_ == nullptr) return f_t;
-  double* state = contact_state_->array_atom[ip];
+  double* slots = contact_state_->array_atom[ip] + 1;
   const double tri = static_cast<double>(mesh->id(iTri));
-  Vec3 mean = f_t;
-  if (!begins && state[kStateTriangle] == tri) {
-    mean = 0.5 * (f_t + Vec3{state[kStateForce], state[kStateForce + 1], state[kStateForce + 2]});
+  const auto now = static_cast<double>(update->ntimestep);
+  double* mine = nullptr;  // this triangle's record
+  double* free = nullptr;  // a record of no current contact (not touched in this or the last step)
+  for (int j = 0; j < kContactSlots; ++j) {
+    double* slot = slots + j * kSlotSize;
+    if (slot[kSlotTriangle] == tri) {
+      mine = slot;
+      break;
+    }
+    if (free == nullptr && slot[kSlotStep] < now - 1.0) free = slot;
   }
-  state[kStateTriangle] = tri;
-  state[kStateForce] = f_t[0];
-  state[kStateForce + 1] = f_t[1];
-  state[kStateForce + 2] = f_t[2];
+  Vec3 mean = f_t;
+  if (mine != nullptr && mine[kSlotStep] == now - 1.0) {
+    mean = 0.5 * (f_t + Vec3{mine[kSlotForce], mine[kSlotForce + 1], mine[kSlotForce + 2]});
+  }
+  double* slot = mine != nullptr ? mine : free;
+  if (slot == nullptr) {  // more simultaneous contacts than slots: this one goes unrecorded
+    ++slot_overflows_;
+    return mean;
+  }
+  slot[kSlotTriangle] = tri;
+  slot[kSlotStep] = now;
+  slot[kSlotForce] = f_t[0];
+  slot[kSlotForce + 1] = f_t[1];
+  slot[kSlotForce + 2] = f_t[2];
   return mean;
 }
 
@@ -156,7 +179,7 @@ void MeshModuleSiem::add_particle_contribution(int ip, double* frc, double* delt
 
   const Vec3 omega = atom->omega != nullptr ? to_vec(atom->omega[ip]) : Vec3{0.0, 0.0, 0.0};
   const Vec3 v_contact = v_rel + physics::cross(omega, lever);
-  const Vec3 f_t = step_mean_force(ip, iTri, tangential_part(to_vec(frc), n), begins);
+  const Vec3 f_t = step_mean_force(ip, iTri, tangential_part(to_vec(frc), n));
   const Vec3 v_t = tangential_part(v_contact, n);
   if (!accumulating_) return;
 

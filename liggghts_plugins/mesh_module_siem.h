@@ -6,8 +6,10 @@
 //   n = delta/|delta| (delta: particle centre -> contact point), F_ct = F - (F.n) n with F the
 //   contact force on the particle, v_c = v + omega x delta - v_wall, v_t = v_c - (v_c.n) n,
 //   dE = -F_ct.v_t dt while F_ct.v_t < 0 and F_ct.(v - v_wall) < 0,
-// with F_ct the mean of this and the previous step's tangential force of the contact (trapezoidal
-// rule: v is the half-step velocity of velocity Verlet; docs/fix_wear_siem.md).
+// with F_ct the mean of this and the previous step's tangential force of the same contact, i.e.
+// of the same (particle, triangle) (trapezoidal rule: v is the half-step velocity of velocity
+// Verlet; docs/fix_wear_siem.md); a sphere touching two facets at once integrates each contact
+// with its own previous force.
 // Per triangle, as mesh element properties (so `dump mesh/gran/VTK ... siem_energy ...` writes
 // them): siem_energy E_shear [J], siem_impacts (contacts that began there), siem_volume
 // W = E_shear/(k p) [m3] (eq. 27), siem_rate W/(A (t - start)) [m/s] and, with a wall density,
@@ -29,6 +31,7 @@
 
 #include "mesh_module.h"
 #include "physics/vec3.h"
+#include "wear_siem_records.h"
 
 namespace LAMMPS_NS {
 class FixMeshSurface;
@@ -39,34 +42,15 @@ template <typename T> class ScalarContainer;
 
 namespace erodem::plugins {
 
+// What the module needs of fix wear/siem's keywords (no defaults here: they are the fix's
+// keyword table's).
 struct SiemSettings {
-  double flow_pressure = 0.0; // p [Pa]
-  double k = 4.0;             // eq. 27 factor [-]
-  double start_time = 0.0;    // accumulation begins at this simulated time [s]
-  double wall_density = 0.0;  // rho_wall [kg/m3]; <= 0: not given, no mass-loss rate
-  int groupbit = 0;           // particles counted
-  bool record_impacts = false; // keep one ImpactRecord row per impact (fix keyword `impacts`)
-};
-
-// One impact (a contact that begins, inside the window) as a row of doubles, in this order.
-// The speeds and the angle of the output file are derived from these when it is written.
-struct ImpactRecord {
-  static constexpr int kTime = 0;      // simulated time of the step [s]
-  static constexpr int kParticle = 1;  // atom tag
-  static constexpr int kTriangle = 2;  // global triangle id
-  static constexpr int kPoint = 3;     // contact point = centre + delta [m], 3 components
-  static constexpr int kNormal = 6;    // delta/|delta|, into the wall, 3 components
-  static constexpr int kVelocity = 9;  // v - v_wall of the particle centre [m/s], 3 components
-  static constexpr int kRadius = 12;   // particle radius [m]
-  static constexpr int kSize = 13;
-};
-
-// One row of a triangle's accumulated state, for restart and output (global triangle id).
-struct SiemTriangleTotals {
-  int id;
-  double energy;
-  double impacts;
-  int local = -1; // index in this rank's mesh (owned_totals only)
+  double flow_pressure;  // p [Pa]
+  double k;              // eq. 27 factor [-]
+  double start_time;     // accumulation begins at this simulated time [s]
+  double wall_density;   // rho_wall [kg/m3]; <= 0: not given, no mass-loss rate
+  int groupbit;          // particles counted
+  bool record_impacts;   // keep one ImpactRecord row per impact (fix keyword `impacts`)
 };
 
 class MeshModuleSiem : public LAMMPS_NS::MeshModule {
@@ -76,14 +60,26 @@ public:
   MeshModuleSiem(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::FixMeshSurface* fix_mesh,
                  LAMMPS_NS::FixWallGran* wall, const SiemSettings& settings);
 
-  // Per-atom record (fix property/atom, vector of kStateSize) of each particle's last contact
-  // with this mesh: the step (an impact is a contact that begins, i.e. no touch in the previous
-  // step), the global triangle id and the tangential force on the particle then.
-  static constexpr int kStateStep = 0;
-  static constexpr int kStateTriangle = 1;
-  static constexpr int kStateForce = 2; // 3 components
-  static constexpr int kStateSize = 5;
+  // Per-particle contact state with this mesh (a fix property/atom vector of kStateSize, so it
+  // migrates with the particle and goes into restart files):
+  // - kStateLastTouch: the last step in which the particle touched the mesh. An impact is one
+  //   contact episode of a particle with the mesh: it begins in a step in which the particle
+  //   touches the mesh and did not in the previous one, however many triangles it touches or
+  //   slides across meanwhile.
+  // - kContactSlots records of the particle's current contacts, one per triangle it touches:
+  //   global triangle id (-1: free), the step, and the tangential force on the particle then
+  //   (3). The trapezoidal rule takes the previous force of the same (particle, triangle).
+  static constexpr int kStateLastTouch = 0;
+  static constexpr int kContactSlots = 6;  // a sphere at a vertex of 6 facets touches all 6
+  static constexpr int kSlotTriangle = 0;
+  static constexpr int kSlotStep = 1;
+  static constexpr int kSlotForce = 2;     // 3 components
+  static constexpr int kSlotSize = 5;
+  static constexpr int kStateSize = 1 + kContactSlots * kSlotSize;
   void set_contact_state(LAMMPS_NS::FixPropertyAtom* state);
+  // Contact steps (this rank, since the last call) for which all slots were taken, so the
+  // trapezoidal rule fell back to this step's force; resets the count.
+  long take_slot_overflows();
 
   void pre_force(int vflag) override;
   void add_particle_contribution(int ip, double* frc, double* delta, int iTri,
@@ -119,9 +115,9 @@ private:
   double current_time() const;
   // Records that particle ip touches the mesh in this step; true if it did not in the previous.
   bool contact_begins(int ip);
-  // Mean of this and the previous step's tangential force of the contact (trapezoidal rule for
-  // eq. 28), recording this step's.
-  physics::Vec3 step_mean_force(int ip, int iTri, const physics::Vec3& f_t, bool begins);
+  // Mean of this and the previous step's tangential force of the contact (particle ip, triangle
+  // iTri) (trapezoidal rule for eq. 28), recording this step's in the particle's slot for iTri.
+  physics::Vec3 step_mean_force(int ip, int iTri, const physics::Vec3& f_t);
   void record_impact(int ip, int iTri, const physics::Vec3& n, const physics::Vec3& v_rel,
                      const double* delta);
 
@@ -143,6 +139,7 @@ private:
   LAMMPS_NS::ScalarContainer<double>* mass_rate_ = nullptr;
 
   std::vector<double> impact_rows_; // ImpactRecord rows, this rank's particles
+  long slot_overflows_ = 0;
 };
 
 } // namespace erodem::plugins

@@ -31,8 +31,16 @@ spring-dashpot + Coulomb law integrated on its own at a 10x finer step), analyti
   lifecycle  `unfix` of the fix between runs and defining it again (also replacing it by ID):
              no crash, the wall keeps working, accumulation restarts from zero.
   errors     bad input: unknown mesh, missing/negative flow_pressure, mesh not used by wall/gran,
-             unknown keyword, `impacts` without a value, without '*', without `every`: one
-             clear error line each, no crash.
+             unknown keyword, `impacts` without a value, without '*', without `every`, a
+             keyword twice: one clear error line each (the keyword table's wording, naming the
+             keyword, the bad value and what is allowed), the last line of the output, no crash.
+  slide_edge a sphere sliding under gravity across the edge between two coplanar triangles in
+             one contact: one impact; E_shear summed over the triangles = the analytic Coulomb
+             work at every output, across the crossing; each triangle holds its share.
+  two_facets a sphere in the valley of vgroove.stl touches two planes at once: each contact's
+             E_shear vs the reference integrating both contacts (1 % at dt = 1e-8 s, 2 % at
+             2e-7 s, where one force record per particle and mesh gave +6 %); one impact; the
+             same on 2 ranks (rank change in mid-contact) and across a restart in mid-contact.
   impacts    `impacts PATTERN`: spheres fired at 30 and 60 deg (no gravity, so the velocity at
              first contact is the initial one): one row each with speed, normal and tangential
              speed and angle equal to the analytic values (1e-9), contact point on the strip
@@ -119,7 +127,7 @@ def write_data(path, spheres):
             f.write("%d %s\n" % (i, " ".join("%.17g" % c for c in s[3:9])))
 
 
-def setup_lines(procs=1, gravity=0.0, mu=MU, dt=DT):
+def setup_lines(procs=1, gravity=0.0, mu=MU, dt=DT, mesh=MESH):
     """Everything up to (not including) the wear fix, for a new run from data.lmp."""
     return f"""atom_style granular
 atom_modify map array
@@ -131,10 +139,10 @@ processors {procs} 1 1
 read_data data.lmp
 neighbor 0.0005 bin
 neigh_modify delay 0
-""" + contact_lines(gravity, mu, dt)
+""" + contact_lines(gravity, mu, dt, mesh)
 
 
-def contact_lines(gravity=0.0, mu=MU, dt=DT):
+def contact_lines(gravity=0.0, mu=MU, dt=DT, mesh=MESH):
     return f"""fix m1 all property/global kn peratomtypepair 1 {KN!r}
 fix m2 all property/global kt peratomtypepair 1 {KT!r}
 fix m3 all property/global gamman peratomtypepair 1 {GAMMA_N!r}
@@ -143,7 +151,7 @@ fix m5 all property/global coefficientFriction peratomtypepair 1 {mu!r}
 pair_style gran model hooke/stiffness tangential history
 pair_coeff * *
 timestep {dt!r}
-fix wall all mesh/surface file {MESH} type 1
+fix wall all mesh/surface file {mesh} type 1
 fix wg all wall/gran model hooke/stiffness tangential history mesh n_meshes 1 meshes wall
 fix grav all gravity {gravity!r} vector 0 0 -1
 """
@@ -181,8 +189,8 @@ def run_erodem(args, workdir, script, procs=1, expect_fail=False):
     cmd = [args.erodem, "-in", "in.case", "-log", "log.case", "-echo", "screen"]
     if procs > 1:
         cmd = [args.mpirun, "-np", str(procs)] + cmd
-    # errors="replace": after an ERROR line LIGGGHTS-PUBLIC sometimes prints a "Tip of the day"
-    # whose text is not valid UTF-8 in Debian's build.
+    # errors="replace": LIGGGHTS-PUBLIC's random "tip of the day" after an ERROR line is freed
+    # memory (erodem suppresses it: liggghts_plugins/error_without_tips.cpp); stay lenient.
     proc = subprocess.run(cmd, cwd=workdir, env=dict(os.environ, **MPI_ENV), capture_output=True,
                           text=True, errors="replace", timeout=300)
     if not expect_fail and proc.returncode != 0:
@@ -213,12 +221,12 @@ def read_csv(path):
 
 
 def run_case(args, spheres, steps, every=None, procs=1, gravity=0.0, mu=MU, thermo=100, extra="",
-             dt=DT, impacts=False, start=None):
+             dt=DT, impacts=False, start=None, mesh=MESH):
     """Runs a fresh case; returns (workdir, final CSV (meta, header, rows), thermo rows)."""
     every = every or steps
     workdir = new_workdir("wear_siem_")
     write_data(os.path.join(workdir, "data.lmp"), spheres)
-    script = (setup_lines(procs, gravity, mu, dt) + wear_fix(every, impacts, start) + extra
+    script = (setup_lines(procs, gravity, mu, dt, mesh) + wear_fix(every, impacts, start) + extra
               + TAIL.format(thermo=thermo, steps=steps))
     run_erodem(args, workdir, script, procs)
     return workdir, read_csv(os.path.join(workdir, "wear_%d.csv" % steps)), thermo_rows(workdir)
@@ -247,7 +255,8 @@ def check_oblique(args):
               f"{r_half['E_shear']:.6e} J)")
         check(r_fine["max_overlap"] < 5e-3 * RADIUS, f"{label}: overlap "
               f"{r_fine['max_overlap'] / RADIUS:.2%} of R, lever arm unambiguous")
-        _, (meta, header, rows), thermo = run_case(args, [sphere_at(0, vx, vz)], steps)
+        workdir_of_run, (meta, header, rows), thermo = run_case(args, [sphere_at(0, vx, vz)],
+                                                                steps)
         e_fix = rows[0]["E_shear_J"]
         check(rel(e_fix, r_fine["E_shear"]) < 0.01,
               f"{label}: E_shear {e_fix:.6e} J vs reference {r_fine['E_shear']:.6e} J "
@@ -269,6 +278,10 @@ def check_oblique(args):
         check(header == ["tri", "cx_m", "cy_m", "cz_m", "nx", "ny", "nz", "area_m2", "E_shear_J",
                          "W_m3", "impacts", "rate_m_s", "mass_rate_kg_m2_s"],
               f"{label}: CSV columns")
+        with open(os.path.join(workdir_of_run, "wear_%d.csv" % steps)) as f:
+            first = f.readline().rstrip("\n")
+        check(first == "# schema: erodem.wear_siem.triangles 2",
+              f"{label}: first line of the wear CSV is its schema line ({first!r})")
         # compute wall/gran/local re-evaluates every contact (with zero force) when it is invoked:
         # those passes must not count.
         local = ("compute cwl all wall/gran/local id force\n"
@@ -599,10 +612,12 @@ def check_impacts(args):
           f"one impacts file per wear file: steps {sorted(files)}")
     meta, header, _ = files[steps]
     with open(os.path.join(workdir, "impacts_%d.csv" % steps)) as f:
-        title = f.readline().strip()
-    check(title == "# erodem fix wear/siem impacts: one row per particle-wall impact (a contact "
+        schema, title = f.readline().rstrip("\n"), f.readline().strip()
+    check(schema == "# schema: erodem.wear_siem.impacts 2" and
+          title == "# erodem fix wear/siem impacts: one row per particle-wall impact (a contact "
           "that begins)" and header == IMPACTS_HEADER and meta["mesh"] == "wall",
-          "impacts file: title line, mesh line and header row as documented")
+          "impacts file: schema line first, then the title line, mesh line and header row as "
+          "documented")
     # Windows: a file before `start` is empty with window_end_s = window_start_s; after it the
     # files tile [start, end] without overlap.
     previous_end = start
@@ -739,6 +754,114 @@ def check_impacts_restart(args):
               f"{shift:+g} s)")
 
 
+def check_slide_edge(args):
+    """A sphere sliding under gravity across the edge between triangles 1 and 0 (the strip's
+    diagonal y = x + 0.02, coplanar) during one contact: one impact; E_shear, summed over the
+    triangles, follows the analytic Coulomb work E(t) = mu m g (v0 t - 1.75 mu g t^2) at every
+    output, across the crossing; triangle 1 holds E(t_cross) and triangle 0 the rest."""
+    g, v0 = 9.81, 1.0
+    settle = RADIUS - MASS * g / KN  # resting on the wall: static overlap m g / k_n
+    steps, every = 10000, 1000
+    y0 = 0.002
+    x_cross = y0 - 0.02               # the diagonal at y0
+    x0 = x_cross - 5.0e-5             # 50 um before it: crosses after ~50 us of 100 us
+    workdir, (_, _, rows), _ = run_case(args, [(x0, y0, settle, v0, 0.0, 0.0, 0.0, 0.0, 0.0)],
+                                        steps, every=every, gravity=g, impacts=True)
+
+    def coulomb_work(t):
+        return MU * MASS * g * (v0 * t - 1.75 * MU * g * t * t)
+
+    # Centre position x(t) = x0 + v0 t - mu g t^2 / 2 (friction decelerates the centre by mu g).
+    a = MU * g
+    t_cross = (v0 - math.sqrt(v0 * v0 - 2.0 * a * (x_cross - x0))) / a
+    tri = by_tri(rows)
+    check(rel(tri[1]["E_shear_J"], coulomb_work(t_cross)) < 0.01,
+          f"before the edge (triangle 1): E_shear {tri[1]['E_shear_J']:.6e} J vs analytic "
+          f"E(t_cross = {t_cross * 1e6:.2f} us) = {coulomb_work(t_cross):.6e} J")
+    e_after = coulomb_work(steps * DT) - coulomb_work(t_cross)
+    check(rel(tri[0]["E_shear_J"], e_after) < 0.01,
+          f"after the edge (triangle 0): E_shear {tri[0]['E_shear_J']:.6e} J vs analytic "
+          f"{e_after:.6e} J")
+    check(all(r["E_shear_J"] == 0 for r in rows if int(r["tri"]) not in (0, 1)),
+          "no other triangle touched")
+    worst = 0.0
+    for step in range(every, steps + 1, every):
+        total = sum(r["E_shear_J"] for r in read_csv(os.path.join(workdir, "wear_%d.csv"
+                                                                   % step))[2])
+        worst = max(worst, rel(total, coulomb_work(step * DT)))
+    check(worst < 0.01, f"E_shear summed over the triangles = analytic E(t) at every output "
+          f"({steps // every} outputs, the crossing between the 5th and 6th): worst "
+          f"{worst:.3%}")
+    impact_rows = [r for _, (_, _, rr) in sorted(impacts_files(workdir).items()) for r in rr]
+    n_wear = sum(r["impacts"] for r in rows)
+    check(len(impact_rows) == 1 and n_wear == 1 and int(impact_rows[0]["tri"]) == 1,
+          f"one impact for the whole slide ({len(impact_rows)} impact rows, wear CSV counts "
+          f"{n_wear:g}), on triangle 1 where it began")
+
+
+VGROOVE = os.path.join(HERE, "vgroove.stl")
+
+
+def check_two_facets(args):
+    """A sphere fired into the valley of vgroove.stl (two planes at +-45 deg about the x axis)
+    touches both planes at once, one contact each (triangles 0 and 2). Each contact's E_shear vs
+    the reference integrating the two contacts separately (reference_contact.simulate_planes):
+    within 1 % at dt = 1e-8 s, within 2 % at 20 x that (70 steps per contact), where the
+    trapezoid rule needs each contact's own previous force (one record per particle and mesh
+    falls back to F(n+1) alone there, +7 % at 45 deg)."""
+    s = 1.0 / math.sqrt(2.0)
+    planes = [((0.0, 0.0, 0.0), (0.0, -s, s)), ((0.0, 0.0, 0.0), (0.0, s, s))]
+    z0 = (RADIUS + GAP) / s  # the same gap to both planes
+    v0 = (1.0, 0.0, -1.0)
+    # Starts 5 um before x = 0, the 2-rank boundary: it changes rank in mid-contact (~14 um).
+    sphere = (-5.0e-6, 0.0, z0) + v0 + (0.0, 0.0, 0.0)
+    steps = 2000
+    r_ref = ref.simulate_planes([0.0, 0.0, z0], list(v0), [0.0, 0.0, 0.0], RADIUS, DENSITY, KN,
+                                KT, GAMMA_N, MU, steps * DT, H_REF, planes)
+    check(r_ref["impacts"] == [1, 1] and r_ref["E_shear"][0] > 0 and
+          rel(r_ref["E_shear"][0], r_ref["E_shear"][1]) < 1e-9,
+          f"reference: one contact with each plane, E_shear {r_ref['E_shear'][0]:.6e} J each "
+          "(mirror images)")
+    for label, dt, tol in (("dt = 1e-8 s", DT, 0.01), ("dt = 2e-7 s", 20 * DT, 0.02)):
+        _, (_, _, rows), _ = run_case(args, [sphere], int(round(steps * DT / dt)), dt=dt,
+                                      mesh=VGROOVE)
+        tri = by_tri(rows)
+        for t, k in ((0, 0), (2, 1)):
+            err = rel(tri[t]["E_shear_J"], r_ref["E_shear"][k])
+            check(err < tol, f"{label}: triangle {t} (plane {'AB'[k]}): E_shear "
+                  f"{tri[t]['E_shear_J']:.6e} J vs reference {r_ref['E_shear'][k]:.6e} J "
+                  f"({err:.2%}, {tol:.0%} allowed)")
+        n_impacts = sum(r["impacts"] for r in rows)
+        check(n_impacts == 1 and tri[1]["E_shear_J"] == 0 and tri[3]["E_shear_J"] == 0,
+              f"{label}: one impact (one contact episode with the wall: {n_impacts:g}), "
+              "triangles 1 and 3 untouched")
+    # The per-contact records migrate and restart: at the coarse step (where they matter most)
+    # a 2-rank run, the sphere changing rank in mid-contact, and a run split by a restart in
+    # mid-contact equal the 1-rank straight run.
+    dt, n = 20 * DT, steps // 20
+    every_step = "neigh_modify every 1 delay 0 check no\n"  # migrate as soon as it crosses
+    _, (_, _, one), _ = run_case(args, [sphere], n, dt=dt, mesh=VGROOVE, extra=every_step)
+    _, (_, _, two), _ = run_case(args, [sphere], n, dt=dt, mesh=VGROOVE, extra=every_step,
+                                 procs=2)
+    workdir = new_workdir("wear_siem_vgroove_restart_")
+    write_data(os.path.join(workdir, "data.lmp"), [sphere])
+    split = 40  # 8 us: both contacts under way
+    run_erodem(args, workdir, setup_lines(dt=dt, mesh=VGROOVE) + wear_fix(n)
+               + TAIL.format(thermo=10, steps=split) + "write_restart mid.restart\n")
+    run_erodem(args, workdir, "atom_style granular\natom_modify map array\nboundary f f f\n"
+               "newton off\ncommunicate single vel yes\nunits si\nread_restart mid.restart\n"
+               "neighbor 0.0005 bin\nneigh_modify delay 0\n" + contact_lines(dt=dt, mesh=VGROOVE)
+               + wear_fix(n) + TAIL.format(thermo=10, steps=n - split))
+    restarted = read_csv(os.path.join(workdir, "wear_%d.csv" % n))[2]
+    a = by_tri(one)
+    for label, rows in (("2 ranks", two), ("restart at 8 us", restarted)):
+        b = by_tri(rows)
+        check(all(rel(b[t]["E_shear_J"], a[t]["E_shear_J"]) < 1e-9 for t in (0, 2)) and
+              all(b[t]["impacts"] == a[t]["impacts"] for t in range(4)),
+              f"dt = 2e-7 s, {label}: E_shear {b[0]['E_shear_J']:.9e} / {b[2]['E_shear_J']:.9e} J "
+              f"= 1 rank straight {a[0]['E_shear_J']:.9e} / {a[2]['E_shear_J']:.9e} J")
+
+
 def check_errors(args):
     base = setup_lines()
     cases = [
@@ -747,11 +870,11 @@ def check_errors(args):
         ("missing flow_pressure", "fix wear all wear/siem mesh wall k 4\n",
          "keyword 'flow_pressure' is required"),
         ("negative flow_pressure", "fix wear all wear/siem mesh wall flow_pressure -5\n",
-         "flow_pressure must be > 0 Pa, got '-5'"),
+         "flow_pressure '-5' invalid; must be a number > 0 [Pa]"),
         ("zero flow_pressure", "fix wear all wear/siem mesh wall flow_pressure 0\n",
-         "flow_pressure must be > 0 Pa, got '0'"),
+         "flow_pressure '0' invalid; must be a number > 0 [Pa]"),
         ("flow_pressure not a number", "fix wear all wear/siem mesh wall flow_pressure abc\n",
-         "flow_pressure expects a number"),
+         "flow_pressure 'abc' invalid; must be a number > 0 [Pa]"),
         ("mesh not used by wall/gran",
          f"fix inlet all mesh/surface file {MESH} type 1 move 0 0 0.005\n"
          "fix wear all wear/siem mesh inlet flow_pressure 1e9\n",
@@ -759,31 +882,35 @@ def check_errors(args):
         ("not a mesh fix", "fix wear all wear/siem mesh grav flow_pressure 1e9\n",
          "'grav' is a fix gravity, not a fix mesh/surface"),
         ("unknown keyword", "fix wear all wear/siem mesh wall flow_pressure 1e9 colour red\n",
-         "unknown keyword 'colour'; allowed after the mesh list: flow_pressure, k, start, "
-         "wall_density, file, impacts"),
+         "unknown keyword 'colour'; valid: mesh, flow_pressure, k, start, wall_density, file, "
+         "impacts"),
         ("impacts without a value",
          "fix wear all wear/siem mesh wall flow_pressure 1e9 file a.csv every 10 impacts\n",
-         "keyword 'impacts' needs a value: PATTERN with one '*'"),
+         "keyword 'impacts' needs a value; must be a file name pattern with exactly one '*'"),
         ("impacts followed by a keyword",
          "fix wear all wear/siem mesh wall flow_pressure 1e9 impacts file a.csv every 10\n",
-         "keyword 'impacts' needs a value: PATTERN with one '*'"),
+         "keyword 'impacts' needs a value; must be a file name pattern with exactly one '*'"),
         ("impacts pattern without *",
          "fix wear all wear/siem mesh wall flow_pressure 1e9 file a.csv every 10 impacts i.csv\n",
-         "impacts PATTERN needs exactly one '*' (replaced by the step number, one file per "
-         "output), got 'i.csv'"),
+         "impacts 'i.csv' invalid; must be a file name pattern with exactly one '*'"),
         ("impacts pattern with two *",
          "fix wear all wear/siem mesh wall flow_pressure 1e9 file a.csv every 10 impacts i*_*.csv\n",
-         "impacts PATTERN needs exactly one '*'"),
+         "impacts 'i*_*.csv' invalid; must be a file name pattern with exactly one '*'"),
         ("impacts without every",
          "fix wear all wear/siem mesh wall flow_pressure 1e9 impacts i_*.csv\n",
          "'impacts' needs 'file PATH every N'"),
         ("file without every", "fix wear all wear/siem mesh wall flow_pressure 1e9 file a.csv\n",
-         "'file' takes PATH every N"),
+         "keyword 'file' takes file PATH every N; missing 'every'"),
         ("file every 0", "fix wear all wear/siem mesh wall flow_pressure 1e9 file a.csv every 0\n",
-         "file ... every N needs an integer N > 0, got '0'"),
+         "file N '0' invalid; must be an integer >= 1"),
         ("k not positive", "fix wear all wear/siem mesh wall flow_pressure 1e9 k 0\n",
-         "k must be > 0, got '0'"),
-        ("no mesh", "fix wear all wear/siem flow_pressure 1e9\n", "expected 'mesh MESHID"),
+         "k '0' invalid; must be a number > 0"),
+        ("no mesh", "fix wear all wear/siem flow_pressure 1e9\n",
+         "keyword 'mesh' is required: mesh MESHID [MESHID ...]"),
+        ("keyword twice", "fix wear all wear/siem mesh wall flow_pressure 1e9 k 4 k 5\n",
+         "keyword 'k' given twice"),
+        ("start negative", "fix wear all wear/siem mesh wall flow_pressure 1e9 start -1\n",
+         "start '-1' invalid; must be a number >= 0 [s]"),
         ("two fixes on one mesh", "fix wear all wear/siem mesh wall flow_pressure 1e9\n"
          "fix wear2 all wear/siem mesh wall flow_pressure 1e9\n",
          "mesh 'wall' already has a fix wear/siem"),
@@ -795,6 +922,7 @@ def check_errors(args):
         out = proc.stdout + proc.stderr
         errors = [l for l in out.splitlines() if l.startswith("ERROR")]
         check(proc.returncode != 0 and len(errors) == 1
+              and proc.stdout.splitlines()[-1] == errors[0]
               and "fix wear/siem: " + expected in errors[0]
               and "Segmentation" not in out and "signal" not in out.lower(),
               f"{label}: {errors[0] if errors else 'no ERROR line'}")
@@ -804,7 +932,8 @@ CHECKS = {"oblique": check_oblique, "normal": check_normal, "conditions": check_
           "touched": check_touched, "window": check_window, "mpi": check_mpi,
           "restart": check_restart, "lifecycle": check_lifecycle,
           "errors": check_errors, "impacts": check_impacts, "impacts_mpi": check_impacts_mpi,
-          "impacts_restart": check_impacts_restart}
+          "impacts_restart": check_impacts_restart, "slide_edge": check_slide_edge,
+          "two_facets": check_two_facets}
 
 
 def main():

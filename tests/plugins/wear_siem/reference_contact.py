@@ -109,3 +109,54 @@ def simulate(x0, v0, w0, radius, density, kn, kt, gamma_n, mu, t_end, h, gamma_t
     return {"E_shear": e_shear, "E_slip_only": e_slip_only, "friction_work": friction_work,
             "impacts": impacts, "v": v,
             "w": w, "z": x[2], "max_overlap": max_overlap, "mass": mass}
+
+
+def simulate_planes(x0, v0, w0, radius, density, kn, kt, gamma_n, mu, t_end, h, planes,
+                    gravity=0.0):
+    """One sphere against several planes at once, each plane a contact of its own (own overlap,
+    own tangential spring, the same law as `simulate`). planes: [(point, unit normal pointing to
+    the sphere's side)]. Returns {"E_shear": [per plane], "impacts": [per plane], "v": v,
+    "max_overlap": ...}: eq. 28 accumulated per contact with that contact's force."""
+    mass = density * 4.0 / 3.0 * math.pi * radius ** 3
+    inertia = 0.4 * mass * radius ** 2
+    x, v, w = list(x0), list(v0), list(w0)
+    xi = [[0.0, 0.0, 0.0] for _ in planes]
+    touching = [False for _ in planes]
+    e_shear = [0.0 for _ in planes]
+    impacts = [0 for _ in planes]
+    max_overlap = 0.0
+    for _ in range(int(round(t_end / h))):
+        force = [0.0, 0.0, -mass * gravity]
+        torque = [0.0, 0.0, 0.0]
+        for k, (point, n) in enumerate(planes):
+            overlap = radius - _dot(_sub(x, point), n)
+            if overlap <= 0.0:
+                touching[k] = False
+                xi[k] = [0.0, 0.0, 0.0]
+                continue
+            if not touching[k]:
+                impacts[k] += 1
+            touching[k] = True
+            max_overlap = max(max_overlap, overlap)
+            lever = _mul(-radius, n)
+            v_contact = _add(v, _cross(w, lever))
+            v_n = _dot(v_contact, n)
+            v_t = _sub(v_contact, _mul(v_n, n))
+            f_n = kn * overlap - gamma_n * mass * v_n
+            xi[k] = _add(xi[k], _mul(h, v_t))
+            xi[k] = _sub(xi[k], _mul(_dot(xi[k], n), n))
+            spring = math.sqrt(_dot(xi[k], xi[k]))
+            if kt * spring > mu * abs(f_n):
+                f_t = _mul(-mu * abs(f_n) / spring, xi[k])
+                xi[k] = _mul(-1.0 / kt, f_t)
+            else:
+                f_t = _mul(-kt, xi[k])
+            power = _dot(f_t, v_t)
+            if power < 0.0 and _dot(f_t, v) < 0.0:
+                e_shear[k] -= power * h
+            force = _add(force, _add(_mul(f_n, n), f_t))
+            torque = _add(torque, _cross(lever, f_t))
+        v = _add(v, _mul(h / mass, force))
+        w = _add(w, _mul(h / inertia, torque))
+        x = _add(x, _mul(h, v))
+    return {"E_shear": e_shear, "impacts": impacts, "v": v, "max_overlap": max_overlap}
