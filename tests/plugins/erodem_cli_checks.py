@@ -7,7 +7,8 @@
   mpi     `mpirun -np 2 erodem` on the same input: a 2-rank grid with atoms on both ranks, and thermo
           equal to the 1-rank liggghts run within 1e-12 relative (summation-order round-off only).
   help    `erodem -h` prints liggghts' own help text unchanged, then every style of the registry table
-          (liggghts_plugins/erodem_styles.cpp) with its kind.
+          (liggghts_plugins/erodem_styles.cpp) with its kind, and for each style with keywords
+          its keyword table, with the keywords of its doc page's table.
 """
 import argparse
 import os
@@ -18,6 +19,7 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from liggghts_log import MPI_ENV, thermo  # noqa: E402
+from style_keywords_doc import doc_table  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
@@ -110,6 +112,24 @@ def check_help(args):
     if sorted(listed) != sorted(entries):
         sys.exit("FAIL: help lists %s, registry table has %s" % (listed, entries))
     print("OK: liggghts help unchanged, plugin styles listed: %s" % listed)
+    # Each style's keyword table in the help: the keywords of its doc page's table.
+    tables, style = {}, None
+    for line in tail.splitlines():
+        m = re.match(r"^(fix|compute|pair_style|command) (\S+)", line)
+        if m:
+            style = m.group(1) + " " + m.group(2)
+        elif line.startswith("    ") and style and not line.split()[0] == "keyword":
+            tables.setdefault(style, []).append(line.split()[0])
+    if not tables:
+        sys.exit("FAIL: no keyword table in the plugin-style section of erodem -h")
+    for style, names in tables.items():
+        page = os.path.join(REPO, "docs", style.replace(" ", "_").replace("/", "_") + ".md")
+        doc = [row[0] for row in doc_table(page) or []]
+        if names != doc:
+            sys.exit("FAIL: erodem -h lists the keywords %s for %s, %s has %s"
+                     % (names, style, page, doc))
+        print("OK: %s: erodem -h shows the %d keywords of %s" % (style, len(names),
+                                                                 os.path.basename(page)))
 
 
 def main():
