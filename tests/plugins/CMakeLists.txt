@@ -17,6 +17,11 @@ add_test(NAME plugins_style_keywords_doc
                  --docs ${PROJECT_SOURCE_DIR}/docs)
 set_tests_properties(plugins_style_keywords_doc PROPERTIES LABELS fast TIMEOUT 60)
 
+# Unit tests of the keyword layer and of fix wear/siem's restart codec (no LIGGGHTS instance).
+add_executable(erodem_plugin_unit_tests test_style_keywords.cpp)
+target_link_libraries(erodem_plugin_unit_tests PRIVATE erodem_plugins GTest::gtest_main)
+gtest_discover_tests(erodem_plugin_unit_tests PROPERTIES LABELS fast)
+
 # rand() = 1 for LD_PRELOAD: forces LIGGGHTS' random "tip of the day" after an error line.
 add_library(rand_returns_one MODULE rand_returns_one.c)
 
