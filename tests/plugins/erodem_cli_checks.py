@@ -17,9 +17,8 @@ import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from liggghts_log import MPI_ENV, thermo  # noqa: E402
-from style_keywords_doc import doc_table  # noqa: E402
+from liggghts_log import MPI_ENV, thermo
+from style_keywords_doc import doc_table
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
