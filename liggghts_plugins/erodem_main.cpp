@@ -9,12 +9,16 @@
 // could be registered. erodem therefore takes the switch out of the argument list, builds LIGGGHTS
 // normally, registers the plugins and then prints LIGGGHTS' help followed by the plugin styles.
 // Unlike `liggghts -h` (which exits with status 1), `erodem -h` exits with status 0.
+// `erodem -h-style NAME` prints only the plugin style NAME with its keyword table (no LIGGGHTS
+// instance is made); an unknown NAME is an error listing the plugin styles.
 //
 // Limitation: the input command `clear` makes LIGGGHTS rebuild its style maps from the compiled-in
 // lists, so plugin styles are not available after a `clear` (see docs/erodem.md).
 #include <mpi.h>
 
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "input.h"
@@ -30,8 +34,33 @@ bool is_help_switch(const char* arg) {
 
 }  // namespace
 
+// `-h-style NAME`: 0 after printing the style, 1 with an error for an unknown or missing NAME.
+int style_help(int argc, char** argv, int at) {
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  const std::string name = at + 1 < argc ? argv[at + 1] : "";
+  if (name.empty()) {
+    if (me == 0) std::fprintf(stderr, "ERROR: -h-style needs a plugin style name: %s\n",
+                              erodem::plugins::plugin_style_names().c_str());
+    return 1;
+  }
+  if (me != 0) return 0;
+  if (erodem::plugins::print_plugin_style(stdout, name)) return 0;
+  std::fprintf(stderr, "ERROR: -h-style: '%s' is not a plugin style; valid: %s\n", name.c_str(),
+               erodem::plugins::plugin_style_names().c_str());
+  return 1;
+}
+
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
+
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "-h-style") == 0) {
+      const int status = style_help(argc, argv, i);
+      MPI_Finalize();
+      return status;
+    }
+  }
 
   bool help = false;
   std::vector<char*> args;

@@ -44,12 +44,12 @@ std::string range_text(const ValueSpec& v) {
   return text;
 }
 
-// The bare range ("> 0") for error messages: "must be a number > 0 [Pa]".
+// The range without the placeholder, for error messages: "> 0", "in 0 < X <= 1", "".
 std::string bound_text(const ValueSpec& v) {
-  const std::string full = range_text(v);
-  if (std::isfinite(v.min) && !std::isfinite(v.max)) return full.substr(v.placeholder.size() + 1);
-  if (!std::isfinite(v.min) && std::isfinite(v.max)) return full.substr(v.placeholder.size() + 1);
-  if (std::isfinite(v.min)) return "in " + full;
+  const bool has_min = std::isfinite(v.min);
+  const bool has_max = std::isfinite(v.max);
+  if (has_min && has_max) return "in " + range_text(v);
+  if (has_min || has_max) return range_text(v).substr(v.placeholder.size() + 1);
   return "";
 }
 

@@ -61,19 +61,41 @@ void register_plugin_styles(LAMMPS_NS::LAMMPS* lmp) {
   }
 }
 
+namespace {
+
+void print_entry(std::FILE* out, const StyleEntry& entry) {
+  const std::string style = std::string(kind_name(entry.kind)) + " " + entry.name;
+  std::fprintf(out, "%-32s%s\n", style.c_str(), entry.summary);
+  if (entry.keywords != nullptr) {
+    print_keyword_table(out, *entry.keywords(), "    ");
+    std::fprintf(out, "\n");
+  }
+}
+
+}  // namespace
+
 void print_plugin_styles(std::FILE* out) {
   if (out == nullptr) return;
   std::fprintf(out, "* erodem plugin styles (see docs/erodem.md):\n\n");
   if (plugin_styles().empty()) std::fprintf(out, "(none registered)\n");
-  for (const StyleEntry& entry : plugin_styles()) {
-    const std::string style = std::string(kind_name(entry.kind)) + " " + entry.name;
-    std::fprintf(out, "%-32s%s\n", style.c_str(), entry.summary);
-    if (entry.keywords != nullptr) {
-      print_keyword_table(out, *entry.keywords(), "    ");
-      std::fprintf(out, "\n");
-    }
-  }
+  for (const StyleEntry& entry : plugin_styles()) print_entry(out, entry);
   std::fprintf(out, "\n");
+}
+
+bool print_plugin_style(std::FILE* out, const std::string& name) {
+  for (const StyleEntry& entry : plugin_styles()) {
+    if (name != entry.name) continue;
+    print_entry(out, entry);
+    return true;
+  }
+  return false;
+}
+
+std::string plugin_style_names() {
+  std::string names;
+  for (const StyleEntry& entry : plugin_styles())
+    names += (names.empty() ? "" : ", ") + std::string(entry.name);
+  return names;
 }
 
 void print_help(LAMMPS_NS::LAMMPS* lmp) {

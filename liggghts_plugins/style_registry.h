@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdio>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -113,6 +114,12 @@ void print_help(LAMMPS_NS::LAMMPS* lmp);
 
 // The plugin-style section of the help text: each style's summary and keyword table.
 void print_plugin_styles(std::FILE* out);
+
+// `erodem -h-style NAME`: the summary and keyword table of the plugin style NAME (e.g.
+// "wear/siem"). False, printing nothing, if no plugin style has that name.
+bool print_plugin_style(std::FILE* out, const std::string& name);
+// The plugin style names, comma-separated (for the error of an unknown name).
+std::string plugin_style_names();
 
 const char* kind_name(StyleKind kind);
 

@@ -1,7 +1,7 @@
 # tests/plugins: the erodem executable and the plugin styles (liggghts_plugins/).
 find_program(ERODEM_STOCK_LIGGGHTS liggghts PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 set(ERODEM_CLI_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/erodem_cli_checks.py)
-foreach(check stock mpi help)
+foreach(check stock mpi help help_style)
   add_test(NAME plugins_erodem_${check}
            COMMAND ${ERODEM_PYTHON} ${ERODEM_CLI_CHECKS} ${check} --erodem $<TARGET_FILE:erodem>
                    --liggghts ${ERODEM_STOCK_LIGGGHTS} --mpirun ${MPIEXEC_EXECUTABLE})

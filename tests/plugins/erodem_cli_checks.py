@@ -9,6 +9,8 @@
   help    `erodem -h` prints liggghts' own help text unchanged, then every style of the registry table
           (liggghts_plugins/erodem_styles.cpp) with its kind, and for each style with keywords
           its keyword table, with the keywords of its doc page's table.
+  help_style  `erodem -h-style NAME` prints exactly NAME's part of that section, exit 0; an
+          unknown or missing NAME is one error line on stderr listing the plugin styles, exit 1.
 """
 import argparse
 import os
@@ -131,15 +133,49 @@ def check_help(args):
                                                                  os.path.basename(page)))
 
 
+def check_help_style(args):
+    with tempfile.TemporaryDirectory() as tmp:
+        full = run([args.erodem, "-h", "-log", "none"], tmp).stdout
+        full = full[full.index("* erodem plugin styles"):]  # the plugin section only
+        names = [name for _, name in registry_entries()]
+        for name in names:
+            proc = run([args.erodem, "-h-style", name], tmp)
+            # The style's part of erodem -h: from its line to the next style's (or the end).
+            lines, part, inside = full.splitlines(), [], False
+            for line in lines:
+                m = re.match(r"^(fix|compute|pair_style|command) (\S+)", line)
+                if m:
+                    inside = m.group(2) == name
+                if inside:
+                    part.append(line)
+            part = "\n".join(part).rstrip("\n") + "\n"
+            if proc.returncode != 0 or proc.stdout.rstrip("\n") + "\n" != part or proc.stderr:
+                sys.exit("FAIL: erodem -h-style %s: exit %d, printed %r, expected %r"
+                         % (name, proc.returncode, proc.stdout, part))
+            print("OK: erodem -h-style %s: its %d lines of erodem -h" % (name,
+                                                                       part.count("\n")))
+        for argv, expected in ((["-h-style", "nosuch"], "'nosuch' is not a plugin style; valid: "
+                                + ", ".join(names)),
+                               (["-h-style"], "-h-style needs a plugin style name: "
+                                + ", ".join(names))):
+            proc = run([args.erodem] + argv, tmp)
+            if proc.returncode != 1 or proc.stdout or proc.stderr.count("\n") != 1 or \
+                    expected not in proc.stderr:
+                sys.exit("FAIL: erodem %s: exit %d, stderr %r, expected one line with %r"
+                         % (" ".join(argv), proc.returncode, proc.stderr, expected))
+            print("OK: erodem %s: %s" % (" ".join(argv), proc.stderr.strip()))
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("check", choices=["stock", "mpi", "help"])
+    p.add_argument("check", choices=["stock", "mpi", "help", "help_style"])
     p.add_argument("--erodem", required=True)
     p.add_argument("--liggghts", default="/usr/bin/liggghts")
     p.add_argument("--mpirun", default="mpirun")
     args = p.parse_args()
     args.erodem = os.path.abspath(args.erodem)
-    {"stock": check_stock, "mpi": check_mpi, "help": check_help}[args.check](args)
+    {"stock": check_stock, "mpi": check_mpi, "help": check_help,
+     "help_style": check_help_style}[args.check](args)
 
 
 if __name__ == "__main__":
