@@ -70,7 +70,7 @@ const KeywordTable<CfdFrozenOptions>& FixCfdFrozen::keywords() {
   static const KeywordTable<CfdFrozenOptions> table(
       kStyle,
       {
-          {{"file", {path("PATH")}, "-", "", "field.h5 written by foam2h5", true},
+          {{"file", {path("PATH")}, "-", "", "field.h5 written by foam2h5", /*required=*/true},
            [](O& o, const Values& v) { o.file = v[0].word; }},
           {{"drag", {choice(drag_choices())}, "-", "difelice",
             "drag law (Di Felice eqs. 11-13 at gas fraction 1)"},
@@ -87,10 +87,11 @@ const KeywordTable<CfdFrozenOptions>& FixCfdFrozen::keywords() {
           {{"torque", {choice({"rubinow_keller", "off"})}, "-", "rubinow_keller",
             "fluid torque on the particle's spin (eqs. 25-26)"},
            [](O& o, const Values& v) { o.torque = v[0].word != "off"; }},
-          {{"rho", {positive("R")}, "kg/m3", "", "gas density", false, "from the file"},
+          {{"rho", {positive("R")}, "kg/m3", "", "gas density", /*required=*/false,
+            /*default_text=*/"from the file"},
            [](O& o, const Values& v) { o.rho = v[0].number; }},
-          {{"mu", {positive("M")}, "Pa s", "", "gas dynamic viscosity", false,
-            "from the file (rho nu)"},
+          {{"mu", {positive("M")}, "Pa s", "", "gas dynamic viscosity", /*required=*/false,
+            /*default_text=*/"from the file (rho nu)"},
            [](O& o, const Values& v) { o.mu = v[0].number; }},
           {{"every", {integer_at_least("N", 1)}, "-", "1",
             "re-evaluate the gas forces on steps that are multiples of N, hold them in between"},

@@ -69,12 +69,12 @@ const KeywordTable<WearSiemOptions>& FixWearSiem::keywords() {
       {
           {{"mesh", {word("MESHID")}, "-", "",
             "fix mesh/surface walls, each listed by a fix wall/gran defined before this fix",
-            true, "", true},
+            /*required=*/true, /*default_text=*/"", /*repeat_last=*/true},
            [](O& o, const Values& v) {
              for (const Value& id : v) o.meshes.push_back(id.word);
            }},
           {{"flow_pressure", {positive("P")}, "Pa", "",
-            "the wall material's plastic flow pressure p", true},
+            "the wall material's plastic flow pressure p", /*required=*/true},
            [](O& o, const Values& v) { o.flow_pressure = v[0].number; }},
           {{"k", {positive("K")}, "-", "4.0", "factor of eq. 27, W = E_shear/(K p)"},
            [](O& o, const Values& v) { o.k = v[0].number; }},
@@ -82,17 +82,18 @@ const KeywordTable<WearSiemOptions>& FixWearSiem::keywords() {
             "simulated time at which accumulation begins"},
            [](O& o, const Values& v) { o.start = v[0].number; }},
           {{"wall_density", {positive("RHO")}, "kg/m3", "", "wall density, for the mass-loss rate",
-            false, "none"},
+            /*required=*/false, /*default_text=*/"none"},
            [](O& o, const Values& v) { o.wall_density = v[0].number; }},
           {{"file", {path("PATH"), literal("every"), integer_at_least("N", 1)}, "steps", "",
-            "write the per-triangle CSV every N steps ('*' in PATH: the step)", false, "no file"},
+            "write the per-triangle CSV every N steps ('*' in PATH: the step)", /*required=*/false,
+            /*default_text=*/"no file"},
            [](O& o, const Values& v) {
              o.file = v[0].word;
              o.every = static_cast<int>(v[2].integer);
            }},
           {{"impacts", {pattern("PATTERN")}, "-", "",
             "with file: one row per impact, to the CSV PATTERN ('*': the step) every N steps",
-            false, "no record"},
+            /*required=*/false, /*default_text=*/"no record"},
            [](O& o, const Values& v) { o.impacts = v[0].word; }},
       });
   return table;
