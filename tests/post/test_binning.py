@@ -7,7 +7,6 @@ geometry module under test.
 """
 
 import math
-import os
 import unittest
 
 import numpy as np

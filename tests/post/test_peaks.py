@@ -1,6 +1,5 @@
 """Peak finder on synthetic binned curves with known peaks (rules in erodem/post/peaks.py)."""
 
-import os
 import unittest
 
 import numpy as np

@@ -78,7 +78,7 @@ def cmd_link_gas(args):
 
 
 def build_parser():
-    from .stages import STAGES
+    from .stage_table import STAGES
     p = argparse.ArgumentParser(prog=PROG, description="Pipe-bend cases for erodem: generate a "
                                 "case from a template, then mesh it, solve the gas flow and "
                                 "export field.h5, run the particles with wall wear and "

@@ -13,10 +13,11 @@ import json
 import os
 
 from .params import CaseError, load_case
+from .stage_table import STAGES, inputs_hash, recorded_hash, summary_path
 
 LINK_FILE = "gas_link.json"
 GAS_STAGE_NAMES = ("mesh", "cfd", "export")
-# what the gas stages leave in a case (stages.STAGES outputs, by top-level entry)
+# what the gas stages leave in a case (stage_table.STAGES outputs, by top-level entry)
 LINKED_ENTRIES = ("foam", "geometry", "field.h5",
                   "logs/mesh.json", "logs/cfd.json", "logs/export.json")
 
@@ -47,7 +48,6 @@ def difference(case_dir, gas_dir, stage):
 
 def link(gas_dir, case_dir):
     """Link case_dir's gas-stage outputs to gas_dir's; returns the linked entries."""
-    from .stages import STAGES, inputs_hash, recorded_hash, summary_path  # (import cycle)
     gas_dir, case_dir = os.path.abspath(gas_dir), os.path.abspath(case_dir)
     if gas_dir == case_dir:
         raise CaseError("link-gas: the gas case and the case are the same directory")

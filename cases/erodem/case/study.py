@@ -25,7 +25,7 @@ import math
 import os
 
 from .params import CaseError, PARAMS, tomllib, validate
-from .stages import GAS_SECTIONS
+from .stage_table import GAS_SECTIONS
 
 SCHEMA = "erodem-study/1"
 # the study's last step (erodem.post): the sweep report (findings 1-3, figures) or, for a
