@@ -125,20 +125,28 @@ def plan(v: dict) -> MeshPlan:
 
 
 def _stations(bend: Bend, n_seg: int):
-    """(axis point, tangent, bend angle or None) at every block-layer boundary, inlet first."""
+    """(axis point, tangent, bend angle theta in rad or None) at every block-layer boundary,
+    inlet first."""
     p0, t0 = bend.axis_at_bend(0.0)
     out = [(bend.inlet_centre, t0, None)]
     for j in range(n_seg + 1):
-        phi = bend.angle * j / n_seg
-        p, t = bend.axis_at_bend(phi)
-        out.append((p, t, phi))
+        theta = bend.angle * j / n_seg
+        p, t = bend.axis_at_bend(theta)
+        out.append((p, t, theta))
     p_end, t_end = bend.end
     out.append((bend.outlet_centre, t_end, None))
     return out
 
 
 def _corner_angle(j):
-    return math.radians(45.0 + 90.0 * j)
+    """Circumferential angle phi (rad) of O-grid corner j = 0..3: 135, 45, -45, -135 deg, so the
+    extrados (phi = 0) and the intrados (180) run through the middle of ring blocks."""
+    return math.radians(135.0 - 90.0 * j)
+
+
+def _edge_mid_angle(k):
+    """Circumferential angle phi (rad) of the middle of the arc from corner k to corner k + 1."""
+    return math.radians(90.0 - 90.0 * k)
 
 
 def _fmt(p):
@@ -159,14 +167,14 @@ def block_mesh_dict(mp: MeshPlan) -> str:
         return 8 * i + j
     for i, (p, t, _) in enumerate(st):
         for k in range(4):
-            mid = math.radians(90.0 * (k + 1))
+            mid = _edge_mid_angle(k)
             edges.append((vid(i, k), vid(i, (k + 1) % 4),
                           Bend.section_point(p, t, mid, CORE_EDGE_MID * r)))
             edges.append((vid(i, 4 + k), vid(i, 4 + (k + 1) % 4), Bend.section_point(p, t, mid, r)))
     for i in range(len(st) - 1):
-        phi_a, phi_b = st[i][2], st[i + 1][2]
-        if phi_a is not None and phi_b is not None:
-            pm, tm = bend.axis_at_bend(0.5 * (phi_a + phi_b))
+        theta_a, theta_b = st[i][2], st[i + 1][2]
+        if theta_a is not None and theta_b is not None:
+            pm, tm = bend.axis_at_bend(0.5 * (theta_a + theta_b))
             for j in range(4):
                 edges.append((vid(i, j), vid(i + 1, j),
                               Bend.section_point(pm, tm, _corner_angle(j), CORE_CORNER * r)))

@@ -1,10 +1,19 @@
-"""The one exception type of the gas side and the case tool: a bad input or a failed tool that
-the user can fix. `erodem-case` prints its message as one line and exits with status 1.
+"""The exception types of erodem: a bad input or a failed tool that the user can fix. Every erodem
+command prints the message (which names the file, keyword, value or tool and what is allowed) on
+one line and exits with a non-zero status; anything else is a bug and shows its traceback.
 
-It lives here, not in the case tool, because imports run one way (erodem.case -> erodem_gas) and
-the gas stages raise it too.
+They live here, on the gas side, because imports run one way (erodem -> erodem_gas): the case
+tool and the post-processing (erodem.post.PostError) derive from or use these.
 """
 
 
-class CaseError(Exception):
-    """A user-facing error: the message names the file/keyword/tool and what to do."""
+class InputError(Exception):
+    """Any user-fixable error of erodem (base of CaseError, BendError, erodem.post.PostError)."""
+
+
+class CaseError(InputError):
+    """A bad case input or a failed tool of `erodem-case` (printed as one line, exit status 1)."""
+
+
+class BendError(InputError):
+    """A bad bend description (bend.json) or bad points given to the bend geometry."""

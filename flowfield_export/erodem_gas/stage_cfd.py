@@ -10,8 +10,8 @@ import re
 import shutil
 
 from . import foam_dicts
-from .foam_run import ResidualTracker, fmt_residuals, run_tool
 from .errors import CaseError
+from .foam_run import ResidualTracker, fmt_residuals, run_tool
 
 
 def time_dirs(foam):

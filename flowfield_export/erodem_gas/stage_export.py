@@ -5,8 +5,8 @@ foam2h5 is looked up in $ERODEM_BIN (the erodem-case wrapper sets it to its own 
 import os
 import subprocess
 
-from .foam_run import foam_env, run_tool
 from .errors import CaseError
+from .foam_run import foam_env, run_tool
 
 
 def bin_dir():

@@ -9,9 +9,9 @@ import re
 import shutil
 
 from . import blockmesh, foam_dicts
-from .foam_run import run_tool
 from .bend import Bend
 from .errors import CaseError
+from .foam_run import run_tool
 from .polymesh import PolyMesh, write_stl
 
 STL_PATCHES = {"wall": "walls", "inlet": "inlet", "outlet": "outlet"}  # file stem -> patch

@@ -1,6 +1,6 @@
 """Synthetic fixtures for the post-processing tests: a triangulated bend with legs, wear files.
 
-The wall is built from the bend description alone (not from erodem.post.geometry): a wall point
+The wall is built from the bend description alone (not from erodem_gas.bend): a wall point
 at bend angle theta and circumferential angle phi is
     c + R e(theta) + a (cos(phi) e(theta) + sin(phi) n),  e(theta) = cos(theta) e0 + sin(theta) t0,
 with a = D/2, and a leg point at axial position u is  s + u t0 + a (cos(phi) e0 + sin(phi) n)
@@ -19,7 +19,7 @@ HEADER = "tri,cx_m,cy_m,cz_m,nx,ny,nz,area_m2,E_shear_J,W_m3,impacts,rate_m_s,ma
 
 def default_bend(R=0.041 * 3.25, angle=180.0, D=0.041, L_in=0.2, L_out=0.2):
     """bend.json content in the fixed default frame (docs/case_geometry.md)."""
-    return {"schema": "erodem-bend/1", "bend_radius": R, "bend_angle": angle, "diameter": D,
+    return {"schema": "erodem.bend", "schema_version": 1, "bend_radius": R, "bend_angle": angle, "diameter": D,
             "centre": [0.0, R, 0.0], "plane_normal": [0.0, 0.0, 1.0],
             "start_point": [0.0, 0.0, 0.0], "start_tangent": [1.0, 0.0, 0.0],
             "inlet_length": L_in, "outlet_length": L_out}

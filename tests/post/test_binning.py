@@ -14,7 +14,7 @@ import numpy as np
 import fixtures as fx
 from erodem.post import PostError
 from erodem.post.binning import bin_edges, profile
-from erodem.post.geometry import BendGeometry
+from erodem_gas.bend import BendGeometry
 
 RHO = 2700.0   # aluminium, docs/model.md Table 1
 T0, T1 = 1.0, 3.0

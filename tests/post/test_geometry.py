@@ -1,18 +1,23 @@
-"""Bend angle theta, circumferential angle phi and leg position of points with known answers.
+"""The one bend geometry module (erodem_gas.bend), used by the mesh stage and the post-processing:
+bend angle theta, circumferential angle phi and leg position of points with known answers, the
+case-frame Bend that meshing uses, and the bend.json schema check.
 
-Expected values are hand-computed from the definitions in docs/post.md (theta = atan2((p-c).t0,
-(p-c).e0), phi = 0 at the extrados, +90 on the +n side, 180 at the intrados), not from the code.
+Expected values are hand-computed from the definitions in docs/case_geometry.md (theta =
+atan2((p-c).t0, (p-c).e0), 0 at the bend inlet; phi = 0 at the extrados, +90 on the +n side, 180
+at the intrados), not from the code.
 """
 
+import json
 import math
 import os
+import tempfile
 import unittest
 
 import numpy as np
 
 import fixtures as fx
-from erodem.post import PostError
-from erodem.post.geometry import BEND, INLET, OUTLET, BendGeometry
+from erodem_gas.bend import BEND, INLET, OUTLET, Bend, BendGeometry, read_bend_json
+from erodem_gas.errors import BendError
 
 R = 0.1     # bend radius, m
 A = 0.02    # pipe radius, m
@@ -123,7 +128,6 @@ class OtherFrames(unittest.TestCase):
         self.assertLess(np.max(np.abs(dphi)), 15.0)                           # cells 30 deg
 
     def test_agrees_with_erodem_case_bend_json(self):
-        from erodem_gas.bend import Bend
         cg = Bend(diameter=0.041, radius=0.041 * 3.25, angle_deg=180.0, inlet_length=0.82,
                   outlet_length=0.82, gravity=(0.0, 0.0, -9.81))
         b = BendGeometry.from_dict(cg.description(), source="erodem-case description")
@@ -138,40 +142,122 @@ class OtherFrames(unittest.TestCase):
 
 class BadBendJson(unittest.TestCase):
     def test_missing_radius_names_the_key(self):
-        with self.assertRaisesRegex(PostError, "bend_radius"):
+        with self.assertRaisesRegex(BendError, "bend_radius"):
             BendGeometry.from_dict({"bend_angle": 90.0})
 
     def test_missing_angle_names_the_key(self):
-        with self.assertRaisesRegex(PostError, "bend_angle"):
+        with self.assertRaisesRegex(BendError, "bend_angle"):
             BendGeometry.from_dict({"bend_radius": 0.1})
 
     def test_non_positive_angle(self):
-        with self.assertRaisesRegex(PostError, "bend angle.*positive"):
+        with self.assertRaisesRegex(BendError, "bend angle.*positive"):
             BendGeometry.from_dict({"bend_radius": 0.1, "bend_angle": -90.0})
 
     def test_tangent_not_perpendicular(self):
-        with self.assertRaisesRegex(PostError, "not perpendicular"):
+        with self.assertRaisesRegex(BendError, "not perpendicular"):
             BendGeometry.from_dict({"bend_radius": 0.1, "bend_angle": 90.0,
                                     "centre": [0, 0.1, 0], "start_tangent": [1, 1, 0]})
 
     def test_centre_off_radius(self):
-        with self.assertRaisesRegex(PostError, "differs from the bend radius"):
+        with self.assertRaisesRegex(BendError, "differs from the bend radius"):
             BendGeometry.from_dict({"bend_radius": 0.1, "bend_angle": 90.0, "centre": [0, 0.2, 0]})
 
     def test_bad_vector(self):
-        with self.assertRaisesRegex(PostError, "centre.*3-vector"):
+        with self.assertRaisesRegex(BendError, "centre.*3-vector"):
             BendGeometry.from_dict({"bend_radius": 0.1, "bend_angle": 90.0, "centre": [0, 1]})
 
     def test_unreadable_and_invalid_json(self):
-        import tempfile
         with tempfile.TemporaryDirectory() as d:
-            with self.assertRaisesRegex(PostError, "cannot read bend description"):
+            with self.assertRaisesRegex(BendError, "cannot read bend description"):
                 BendGeometry.from_json(os.path.join(d, "nope.json"))
             p = os.path.join(d, "bad.json")
             with open(p, "w") as f:
                 f.write("{not json")
-            with self.assertRaisesRegex(PostError, "not valid JSON"):
+            with self.assertRaisesRegex(BendError, "not valid JSON"):
                 BendGeometry.from_json(p)
+
+
+class CaseFrameBend(unittest.TestCase):
+    """Bend (the case frame the mesh stage meshes): centre (0, R, 0), inlet along +x, n = +z."""
+
+    def setUp(self):
+        self.b = Bend(diameter=2 * A, radius=R, angle_deg=180.0, inlet_length=0.5,
+                      outlet_length=0.5, gravity=(0.0, 0.0, -9.81))
+
+    def test_section_points_at_hand_computed_places(self):
+        s45 = math.sqrt(0.5)
+        # (theta, phi) -> wall point: axis at (R sin theta, R - R cos theta, 0); phi = 0 points
+        # away from the centre in the bend plane, +90 along +z, 180 toward the centre.
+        cases = (((90.0, 0.0), (R + A, R, 0.0)), ((90.0, 180.0), (R - A, R, 0.0)),
+                 ((45.0, 90.0), (R * s45, R - R * s45, A)),
+                 ((135.0, -90.0), (R * s45, R + R * s45, -A)),
+                 ((0.0, 0.0), (0.0, -A, 0.0)), ((180.0, 0.0), (0.0, 2 * R + A, 0.0)))
+        for (theta, phi), expected in cases:
+            p, t = self.b.axis_at_bend(math.radians(theta))
+            q = Bend.section_point(p, t, math.radians(phi), A)
+            np.testing.assert_allclose(q, expected, atol=1e-15, err_msg=f"theta {theta} phi {phi}")
+
+    def test_angles_of_points_match_the_general_frame(self):
+        s45 = math.sqrt(0.5)
+        pts = np.array([(R + A, R, 0.0), (R - A, R, 0.0), (R * s45, R - R * s45, A),
+                        (R * s45, R + R * s45, -A)])
+        np.testing.assert_allclose(self.b.bend_angle_deg(pts), [90.0, 90.0, 45.0, 135.0],
+                                   atol=1e-9)
+        phi = self.b.circumferential_angle_deg(pts)
+        np.testing.assert_allclose(np.cos(np.radians(phi - [0.0, 180.0, 90.0, -90.0])), 1.0,
+                                   atol=1e-12)
+        loc = BendGeometry.from_dict(self.b.description()).locate(pts)
+        np.testing.assert_allclose(loc.bend_angle_deg, [90.0, 90.0, 45.0, 135.0], atol=1e-9)
+        np.testing.assert_allclose(loc.circumferential_angle_deg, phi, atol=1e-9)
+
+
+class BendJsonSchema(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.path = os.path.join(self.tmp.name, "bend.json")
+        self.bend = Bend(diameter=0.041, radius=0.041 * 3.25, angle_deg=90.0, inlet_length=0.5,
+                         outlet_length=0.5, gravity=(0.0, 0.0, -9.81))
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def write(self, **changes):
+        d = self.bend.description()
+        for k, v in changes.items():
+            if v is None:
+                d.pop(k)
+            else:
+                d[k] = v
+        with open(self.path, "w") as f:
+            json.dump(d, f)
+
+    def test_written_with_the_schema_and_read_back(self):
+        self.bend.write_description(self.path)
+        with open(self.path) as f:
+            raw = json.load(f)
+        self.assertEqual((raw["schema"], raw["schema_version"]), ("erodem.bend", 1))
+        self.assertEqual(read_bend_json(self.path)["bend_angle"], 90.0)
+        self.assertAlmostEqual(BendGeometry.from_json(self.path).radius, 0.041 * 3.25)
+
+    def test_files_from_before_the_schema_key_are_version_1(self):
+        for changes in ({"schema": None, "schema_version": None},
+                        {"schema": "erodem-bend/1", "schema_version": None},
+                        {"schema_version": None}):
+            self.write(**changes)
+            self.assertEqual(BendGeometry.from_json(self.path).angle_deg, 90.0, changes)
+
+    def test_other_schema_is_refused_naming_the_file(self):
+        self.write(schema="erodem.study")
+        with self.assertRaisesRegex(BendError, f"{self.path}: schema 'erodem.study'.*erodem.bend"):
+            read_bend_json(self.path)
+
+    def test_newer_version_is_refused_naming_the_file(self):
+        self.write(schema_version=2)
+        with self.assertRaisesRegex(BendError, f"{self.path}: erodem.bend version 2 is newer"):
+            BendGeometry.from_json(self.path)
+        self.write(schema_version="1")
+        with self.assertRaisesRegex(BendError, "schema_version '1' is not a positive integer"):
+            read_bend_json(self.path)
 
 
 if __name__ == "__main__":

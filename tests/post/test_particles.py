@@ -10,7 +10,7 @@ import numpy as np
 
 import fixtures as fx
 from erodem.post import PostError
-from erodem.post.geometry import BendGeometry
+from erodem_gas.bend import BendGeometry
 from erodem.post.particles import read_dump, sector_speed
 
 HERE = os.path.dirname(os.path.abspath(__file__))

@@ -13,7 +13,7 @@ import numpy as np
 import fixtures as fx
 from erodem.post import PostError
 from erodem.post.binning import profile
-from erodem.post.geometry import BendGeometry
+from erodem_gas.bend import BendGeometry
 
 try:
     import vtk

@@ -3,6 +3,8 @@ import argparse
 import os
 import sys
 
+from erodem_gas.errors import InputError
+
 from . import params
 from .params import CaseError
 
@@ -127,7 +129,7 @@ def main(argv=None):
     args = build_parser().parse_args(argv)
     try:
         args.func(args)
-    except CaseError as e:
+    except InputError as e:    # CaseError, and BendError from a bad bend.json
         print(f"{PROG}: error: {e}", file=sys.stderr)
         return 1
     except OSError as e:

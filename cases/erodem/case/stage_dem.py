@@ -20,10 +20,12 @@ import os
 import re
 import shutil
 
-from . import dem_script
+from erodem_gas.bend import read_bend_json
 from erodem_gas.foam_run import run_tool
-from .params import CaseError
 from erodem_gas.stage_export import bin_dir
+
+from . import dem_script
+from .params import CaseError
 
 RESTART_DIR = "restart"
 FRESH = "in.dem"
@@ -169,8 +171,7 @@ def run(case_dir, v, options, printer):
             raise CaseError(f"{p} missing: run the mesh stage first")
     if v["dem.gas"] and not os.path.isfile(os.path.join(case_dir, "field.h5")):
         raise CaseError(f"{case_dir}/field.h5 missing: run the export stage first (or dem.gas = 0)")
-    with open(os.path.join(geo, "bend.json"), encoding="utf-8") as f:
-        bend = json.load(f)
+    bend = read_bend_json(os.path.join(geo, "bend.json"))
     bounds = dem_script.stl_bounds(stls)
     dem_dir = os.path.join(case_dir, "dem")
     os.makedirs(os.path.join(dem_dir, RESTART_DIR), exist_ok=True)

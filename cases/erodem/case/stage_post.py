@@ -14,11 +14,11 @@ from .params import CaseError
 
 def run(case_dir, v, options, printer):
     os.environ.setdefault("MPLBACKEND", "Agg")  # before erodem.post imports matplotlib
-    from erodem.post import PostError
+    from erodem.post import InputError
     from erodem.post.post import post_case, summary_text
     try:
         s = post_case(case_dir, mass_flow=v["particles.mass_flow"])
-    except PostError as e:
+    except InputError as e:
         raise CaseError(f"post: {e}")
     for line in summary_text(s).splitlines():
         printer("  " + line)

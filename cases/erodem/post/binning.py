@@ -13,8 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from erodem_gas.bend import BEND, INLET, OUTLET
+
 from .errors import PostError
-from .geometry import BEND, INLET, OUTLET
 
 DEFAULT_BIN_DEG = 3.0        # the paper's 3-degree sectors (Fig. 11)
 DEFAULT_BAND_DEG = 30.0      # extrados band: |phi| <= 15 deg around the outer wall line

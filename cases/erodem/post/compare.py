@@ -12,7 +12,7 @@ import sys
 import numpy as np
 
 from . import binning, peaks as peakmod, plotting
-from .errors import PostError
+from .errors import InputError, PostError
 from .post import write_csv
 from .runs import extrados_curve, wall_map
 
@@ -143,7 +143,7 @@ def main(argv=None):
         if a.maps:
             compare_maps([(r[0], r[1:]) for r in a.run], a.out, a.name, a.bend, a.bin_deg,
                          a.phi_bin_deg)
-    except PostError as e:
+    except InputError as e:
         print(f"erodem-compare: error: {e}", file=sys.stderr)
         return 2
     for label, (_, _, found) in res.items():

@@ -2,7 +2,7 @@
 
 Reads LIGGGHTS/LAMMPS `dump custom` text files (any number of snapshots per file; columns found
 by name: x y z vx vy vz, e.g. `dump d all custom N dump.*.txt id type x y z vx vy vz radius`),
-places every particle centre with erodem.post.geometry, and averages |v| over all
+places every particle centre with erodem_gas.bend, and averages |v| over all
 particle-snapshots whose centre lies in a bend sector:
     mean speed of a sector = sum |v_i| / n  (m/s), with the sample standard deviation and n.
 Several runs go on one plot. Writes NAME.png and NAME.csv.
@@ -14,9 +14,10 @@ import sys
 
 import numpy as np
 
+from erodem_gas.bend import BEND, BendGeometry
+
 from . import binning, plotting
-from .errors import PostError
-from .geometry import BEND, BendGeometry
+from .errors import InputError, PostError
 from .post import write_csv
 
 NEEDED = ("x", "y", "z", "vx", "vy", "vz")
@@ -126,7 +127,7 @@ def main(argv=None):
                    "std = sample standard deviation; samples = particle-snapshots"})
         plotting.plot_sector_speed(0.5 * (edges[:-1] + edges[1:]), curves, bend.angle_deg,
                                    os.path.join(a.out, f"{a.name}.png"), a.title)
-    except PostError as e:
+    except InputError as e:
         print(f"erodem-sector-speed: error: {e}", file=sys.stderr)
         return 2
     for label, mean, _, cnt in curves:

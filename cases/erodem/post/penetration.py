@@ -16,7 +16,7 @@ import sys
 
 import numpy as np
 
-from .errors import PostError
+from .errors import InputError, PostError
 from .post import read_csv_table, write_csv
 from .report_run import gas_timing, read_timing
 from .report_study import load_study
@@ -134,7 +134,7 @@ def main(argv=None):
     a = p.parse_args(argv)
     try:
         rows = penetration_report(a.study, a.out)
-    except PostError as e:
+    except InputError as e:
         print(f"erodem-penetration: error: {e}", file=sys.stderr)
         return 2
     for r in rows:

@@ -19,9 +19,10 @@ import sys
 
 import numpy as np
 
+from erodem_gas.bend import BendGeometry
+
 from . import binning, peaks as peakmod, plotting
-from .errors import PostError
-from .geometry import BendGeometry
+from .errors import InputError, PostError
 from .vtkdump import KINDS as VTK_KINDS, read_vtk_dump
 from .wearfile import read_run
 
@@ -332,7 +333,7 @@ def main(argv=None):
                 raise PostError("--bend BEND_JSON is required when wear files are given")
             out = a.out or "post"
             s = post_files(a.inputs, a.bend, out, **opts)
-    except PostError as e:
+    except InputError as e:
         print(f"erodem-post: error: {e}", file=sys.stderr)
         return 2
     if not a.quiet:

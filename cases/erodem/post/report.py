@@ -19,7 +19,7 @@ import subprocess
 import sys
 
 from . import binning
-from .errors import PostError
+from .errors import InputError
 from .post import write_csv
 from .report_figures import (SCALE_NOTE, Figure, extrados_figure, map_figure, paper_core_hours,
                              run_time_figure, sector_speed_figure, spectra_figure, totals_figure,
@@ -69,7 +69,7 @@ def optional(fn, name, title, *args):
     become a note in the report instead of stopping it."""
     try:
         return fn(*args)
-    except PostError as e:
+    except InputError as e:
         return Figure(name, title, note=f"not drawn: {e}")
 
 
@@ -358,7 +358,7 @@ def make_report(study_dir, out=None, bin_deg=binning.DEFAULT_BIN_DEG,
 def main(argv=None):
     p = argparse.ArgumentParser(
         prog="erodem-report",
-        description="Report of a study (STUDY/study.json, schema erodem-study/1): findings 1-3 "
+        description="Report of a study (STUDY/study.json, schema erodem.study): findings 1-3 "
                     "decided from the numbers, zone peaks, convergence, run time and figures "
                     "with their CSVs. Writes STUDY/report/report.md (docs/report.md).")
     p.add_argument("study", metavar="STUDY_DIR", help="study directory holding study.json")
@@ -371,7 +371,7 @@ def main(argv=None):
     a = p.parse_args(argv)
     try:
         path, verdicts = make_report(a.study, a.out, a.bin_deg, a.band_deg)
-    except PostError as e:
+    except InputError as e:
         print(f"erodem-report: error: {e}", file=sys.stderr)
         return 2
     if not a.quiet:

@@ -25,9 +25,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from erodem_gas.bend import BendGeometry
+
 from . import binning
 from .errors import PostError
-from .geometry import BendGeometry
 from .post import CASE_BEND, CASE_WEAR_GLOB
 from .report_zones import zone_stats
 from .wearfile import EmptyWindow, assemble, read_wear_csv

@@ -8,9 +8,10 @@ import os
 
 import numpy as np
 
+from erodem_gas.bend import BendGeometry
+
 from . import binning
 from .errors import PostError
-from .geometry import BendGeometry
 from .post import CASE_BEND, case_wear_files, read_csv_table
 from .wearfile import read_run
 

@@ -1,7 +1,7 @@
 """erodem-impact-spectra: impact speed and angle per wear zone of the extrados (paper Fig. 10).
 
 Reads the per-impact CSV files of `fix wear/siem ... impacts` (erodem.post.impacts), places each
-contact point on the bend (erodem.post.geometry: bend angle theta, circumferential angle phi) and
+contact point on the bend (erodem_gas.bend: bend angle theta, circumferential angle phi) and
 sorts it into the zones of the paper (docs/model.md finding 1, widened to hold the peaks' shoulders:
 zone 1 = 20-60, zone 2 = 80-130, zone 3 = 150-180 deg), by default within the extrados band
 |phi| <= band/2. Per run and zone:
@@ -20,9 +20,10 @@ import sys
 
 import numpy as np
 
+from erodem_gas.bend import BEND, BendGeometry
+
 from . import binning
-from .errors import PostError
-from .geometry import BEND, BendGeometry
+from .errors import InputError, PostError
 from .impacts import read_impacts
 from .plotting import _DPI, plt
 from .post import write_csv
@@ -285,7 +286,7 @@ def main(argv=None):
                              a.band_deg, a.wall, a.speed_bin, a.speed_max, a.angle_bin_deg,
                              quiet=a.quiet)
         write_spectra(res, a.out, a.name, a.title)
-    except PostError as e:
+    except InputError as e:
         print(f"erodem-impact-spectra: error: {e}", file=sys.stderr)
         return 2
     if not a.quiet:

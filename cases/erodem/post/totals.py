@@ -14,7 +14,7 @@ import sys
 import numpy as np
 
 from . import plotting
-from .errors import PostError
+from .errors import InputError, PostError
 from .post import write_csv
 from .runs import total_rate
 
@@ -88,7 +88,7 @@ def main(argv=None):
             s, u = parse_point(spec[0])
             pts.append((s, u, spec[1:]))
         rows = totals(pts, a.out, a.name, a.mass, a.title)
-    except PostError as e:
+    except InputError as e:
         print(f"erodem-total-wear: error: {e}", file=sys.stderr)
         return 2
     for s, u, r, sem, m, msem, *_ in rows:

@@ -5,7 +5,7 @@ CASE/dem/particles_*.txt: `dump ... custom N particles_*.txt id x y z vx vy vz r
 number of snapshots per file, the files in any order). A particle's track is its centres ordered
 by timestep; a snapshot without the particle (it left, or was not yet inserted) ends the track,
 so a particle that is missing from a snapshot and comes back has two tracks (segments 0, 1, ...).
-Each point is placed with erodem.post.geometry (bend angle theta, circumferential angle phi, leg
+Each point is placed with erodem_gas.bend (bend angle theta, circumferential angle phi, leg
 position) and projected on the bend plane with the bend frame of docs/post.md:
     plane_x = (p - s).t0   (along the inlet flow),  plane_y = (p - s).(c - s)/R  (toward the centre)
 (in erodem-case's default frame plane_x = x, plane_y = y).
@@ -25,8 +25,9 @@ import sys
 
 import numpy as np
 
-from .errors import PostError
-from .geometry import BEND, OUTLET, PART_NAMES, BendGeometry
+from erodem_gas.bend import BEND, OUTLET, PART_NAMES, BendGeometry
+
+from .errors import InputError, PostError
 from .particles import read_dump
 from .plotting import _DPI, plt
 from .post import write_csv
@@ -355,7 +356,7 @@ def main(argv=None):
         res = particle_tracks([(r[0], r[1:]) for r in a.run], a.bend, a.n, a.seed, a.reach_deg,
                               a.dt)
         write_tracks(res, a.out, a.name, a.title, not a.no_speed_panel)
-    except PostError as e:
+    except InputError as e:
         print(f"erodem-tracks: error: {e}", file=sys.stderr)
         return 2
     if not a.quiet:
