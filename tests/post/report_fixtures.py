@@ -121,7 +121,7 @@ def write_gas(gas_dir, mesh_s=5.0, cfd_s=900.0, export_s=6.0):
 
 def write_study(root, runs, sweeps, checks=(), nominal=0.000208, extra=None):
     """study.json for runs = [dict(name, d, u, mass_flow)] (case dirs under runs/NAME)."""
-    manifest = {"schema": "erodem-study/1", "name": "synthetic", "profile": "quick",
+    manifest = {"schema": "erodem.study", "schema_version": 1, "name": "synthetic", "profile": "quick",
                 "profile_values": {"fill_time": 0.15, "wear_time": 0.1},
                 "nominal_mass_flow_kg_s": nominal,
                 "gas": [{"name": "u30", "case_dir": "gas/u30", "gas_velocity_m_s": 30.48}],

@@ -25,6 +25,7 @@ from erodem.post import PostError
 from erodem.post.post import post_case, read_csv_table
 from erodem.post.report import make_report, main
 
+REPO = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 MID = np.arange(60) * 3.0 + 1.5
 NOMINAL = 0.000208
@@ -494,7 +495,22 @@ class BadInput(unittest.TestCase):
     def test_wrong_schema(self):
         with open(os.path.join(self.root, "study.json"), "w") as f:
             json.dump({"schema": "erodem-study/0", "runs": []}, f)
-        self.assert_error("schema", "erodem-study/0", "erodem-study/1")
+        self.assert_error("study.json", "schema", "erodem-study/0", "erodem.study")
+
+    def test_newer_schema_version(self):
+        rf.write_study(self.root, [], [], extra={"schema_version": 2})
+        self.assert_error("study.json", "erodem.study version 2 is newer", "up to 1")
+
+    def test_manifests_from_before_the_schema_version_are_version_1(self):
+        # the committed results' study.json: "schema": "erodem-study/1", no schema_version
+        from erodem.post.study_json import read_manifest
+        for schema in ("erodem-study/1", "erodem.study"):
+            rf.write_study(self.root, [], [], extra={"schema": schema})
+            d = read_manifest(os.path.join(self.root, "study.json"))
+            self.assertEqual(d["name"], "synthetic")
+        for committed in ("ubend/results/spheres-quick", "elbow90/results/validation-quick"):
+            path = os.path.join(REPO, "cases", committed, "study.json")
+            self.assertGreater(len(read_manifest(path)["runs"]), 0, path)
 
     def test_missing_run_dir(self):
         rf.write_study(self.root, [{"name": "gone", "d": 1.5e-4, "u": 30.48,

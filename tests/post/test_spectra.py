@@ -3,7 +3,7 @@
 The impacts are placed by hand on the wall of the default U-bend (R = 3.25 D, D = 0.041 m) at
 chosen bend angles theta and circumferential angles phi, with chosen speeds and angles, so the
 counts per zone and bin, the rates per second and the means follow by hand (written out in each
-test). Wall points are built here from the bend description (not with erodem.post.geometry):
+test). Wall points are built here from the bend description (not with erodem_gas.bend):
     p = c + R e(theta) + a (cos(phi) e(theta) + sin(phi) n),
     e(theta) = cos(theta) e0 + sin(theta) t0
 """
@@ -249,6 +249,35 @@ class BadInput(unittest.TestCase):
             read_impact_csv(p)
         write_impacts(p, [impact_row(30, 0, 1, 10, t=3.0)], 2.0, 3.0, keep_time=True)
         self.assertEqual(len(read_impact_csv(p)), 1)
+
+    def test_schema_line(self):
+        # version 2 of the fix's impact CSV starts with `# schema: erodem.wear_siem.impacts 2`;
+        # without it a file is version 1; the layout is the same
+        p = self.path("x.csv")
+        rows = [impact_row(30, 0, 1, 10), impact_row(60, 20, 2, 30)]
+        write_impacts(p, rows, 0, 1)
+        v1 = read_impact_csv(p)
+        with open(p) as f:
+            text = f.read()
+        for first, error in (("# schema: erodem.wear_siem.impacts 2", None),
+                             ("# schema: erodem.wear_siem.impacts 1", None),
+                             ("# schema: erodem.wear_siem.triangles 2",
+                              r"x\.csv:1: schema 'erodem.wear_siem.triangles' is not "
+                              r"'erodem.wear_siem.impacts'"),
+                             ("# schema: erodem.wear_siem.impacts 3",
+                              r"x\.csv:1: erodem.wear_siem.impacts version 3 is not one this "
+                              r"erodem reads \(1 to 2\)")):
+            with open(p, "w") as f:
+                f.write(first + "\n" + text)
+            if error:
+                with self.assertRaisesRegex(PostError, error):
+                    read_impact_csv(p)
+                continue
+            got = read_impact_csv(p)
+            np.testing.assert_array_equal(got.point, v1.point)
+            np.testing.assert_array_equal(got.speed, v1.speed)
+            np.testing.assert_array_equal(got.angle, v1.angle)
+            self.assertEqual((got.window_start, got.window_end), (v1.window_start, v1.window_end))
 
     def test_run_errors(self):
         a, b, f = self.path("a.csv"), self.path("b.csv"), self.path("fill.csv")

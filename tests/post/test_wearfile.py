@@ -8,7 +8,7 @@ import numpy as np
 
 import fixtures as fx
 from erodem.post import PostError
-from erodem.post.wearfile import assemble, read_wear_csv
+from erodem.post.wearfile import assemble, read_run, read_wear_csv
 
 HEADER = fx.HEADER
 
@@ -197,6 +197,67 @@ class Assemble(unittest.TestCase):
     def test_shrinking_cumulative_rejected(self):
         with self.assertRaisesRegex(PostError, "W decreases"):
             assemble([self.wear("a.csv", [2e-15, 0.0], 1, 2), self.wear("b.csv", [1e-15, 0], 1, 3)])
+
+
+def prepend(path, line):
+    with open(path) as f:
+        text = f.read()
+    with open(path, "w") as f:
+        f.write(line + "\n" + text)
+
+
+class SchemaLine(unittest.TestCase):
+    """Version 2 of the fix's wear CSV starts with `# schema: erodem.wear_siem.triangles 2`; a file
+    without the line is version 1 (the committed results); the layout is otherwise the same."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.v1 = os.path.join(self.tmp.name, "v1.csv")
+        self.v2 = os.path.join(self.tmp.name, "v2.csv")
+        c, n, a, w = two_triangles()
+        for p in (self.v1, self.v2):
+            fx.write_wear_csv(p, c, n, a, w, t0=1.0, t1=3.5, rho=2700.0, mesh="bend")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_version_2_reads_as_version_1(self):
+        prepend(self.v2, "# schema: erodem.wear_siem.triangles 2")
+        a, b = read_wear_csv(self.v1), read_wear_csv(self.v2)
+        for attr in ("tri", "centroid", "area", "W", "impacts", "E_shear"):
+            np.testing.assert_array_equal(getattr(a, attr), getattr(b, attr), attr)
+        self.assertEqual((a.window_start, a.window_end, a.wall_density, a.meta),
+                         (b.window_start, b.window_end, b.wall_density, b.meta))
+        prepend(self.v1, "# schema: erodem.wear_siem.triangles 1")
+        self.assertEqual(len(read_wear_csv(self.v1)), 2)
+
+    def test_a_run_may_mix_versions(self):
+        # cumulative files of one run, the earlier one version 1, the later one version 2
+        c, n, a, w = two_triangles()
+        fx.write_wear_csv(self.v1, c, n, a, 0.5 * w, t0=1.0, t1=2.0, rho=2700.0, mesh="bend")
+        prepend(self.v2, "# schema: erodem.wear_siem.triangles 2")
+        total, subs = read_run([self.v1, self.v2])
+        np.testing.assert_allclose(total.W, w)
+        np.testing.assert_allclose(subs[1].W, 0.5 * w)
+        self.assertEqual((subs[1].window_start, subs[1].window_end), (2.0, 3.5))
+
+    def test_unknown_schema_is_refused_naming_the_file(self):
+        prepend(self.v2, "# schema: erodem.wear_siem.impacts 2")
+        with self.assertRaisesRegex(PostError, r"v2\.csv:1: schema 'erodem.wear_siem.impacts' is "
+                                               r"not 'erodem.wear_siem.triangles'"):
+            read_wear_csv(self.v2)
+
+    def test_newer_version_is_refused(self):
+        prepend(self.v2, "# schema: erodem.wear_siem.triangles 3")
+        with self.assertRaisesRegex(PostError, r"v2\.csv:1: erodem.wear_siem.triangles version 3 "
+                                               r"is not one this erodem reads \(1 to 2\)"):
+            read_wear_csv(self.v2)
+
+    def test_malformed_schema_line(self):
+        prepend(self.v2, "# schema: erodem.wear_siem.triangles")
+        with self.assertRaisesRegex(PostError, r"v2\.csv:1: schema line .* is not "
+                                               r"'# schema: erodem.wear_siem.triangles VERSION'"):
+            read_wear_csv(self.v2)
 
 
 if __name__ == "__main__":

@@ -151,7 +151,7 @@ class Workflow(unittest.TestCase):
             self.assertTrue(os.path.isfile(os.path.join(case, "post", "summary.json")))
         with open(os.path.join(self.out, "study.json")) as f:
             manifest = json.load(f)
-        self.assertEqual(manifest["schema"], "erodem-study/1")
+        self.assertEqual((manifest["schema"], manifest["schema_version"]), ("erodem.study", 1))
         self.assertEqual(len(manifest["runs"]), 3)
         # the run's case.toml carries the capped feed
         text = read(os.path.join(self.out, "runs", "d100_u20", "case.toml"))

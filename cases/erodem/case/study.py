@@ -6,7 +6,7 @@ checks (extra runs beside a sweep's). `expand` turns it, for one profile, into t
 gas cases they share: one gas case per distinct set of the values the gas stages read
 ([geometry], [gas], [mesh], [cfd]), so a size sweep solves the gas once. The Snakemake workflow
 (cases/workflow/Snakefile) builds its DAG from the result and writes it as STUDY/study.json, the
-manifest the report reads (schema erodem-study/1, docs/study.md).
+manifest the report reads (schema erodem.study, written by erodem.post.study_json; docs/study.md).
 
 Feed. The paper feeds 0.000208 kg/s of sand; at 60 um that is 7e5 particles/s, and a particle
 run's cost grows with the particles in flight. A profile's `particle_rate` (1/s) caps the feed at
@@ -24,10 +24,11 @@ import json
 import math
 import os
 
+from erodem.post.study_json import manifest_text, stamped  # noqa: F401  (manifest_text: Snakefile)
+
 from .params import CaseError, PARAMS, tomllib, validate
 from .stage_table import GAS_SECTIONS
 
-SCHEMA = "erodem-study/1"
 # the study's last step (erodem.post): the sweep report (findings 1-3, figures) or, for a
 # validation case, the penetration per mass of sand against bend angle
 REPORTS = ("erodem-report", "erodem-penetration")
@@ -211,12 +212,9 @@ def expand(path, profile):
     report = st.get("report", "erodem-report")
     if report not in REPORTS:
         _fail(path, f"[study] report = '{report}' unknown; allowed: {', '.join(REPORTS)}")
-    return {"schema": SCHEMA, "name": st["name"], "title": st.get("title", st["name"]),
-            "template": st["template"], "study_file": os.path.abspath(path), "report": report,
-            "profile": profile, "profile_values": prof,
-            "nominal_mass_flow_kg_s": nominal,
-            "gas": list(gas.values()), "runs": run_list, "sweeps": sweeps, "checks": checks}
-
-
-def manifest_text(study):
-    return json.dumps(study, indent=2) + "\n"
+    return stamped({"name": st["name"], "title": st.get("title", st["name"]),
+                    "template": st["template"], "study_file": os.path.abspath(path),
+                    "report": report, "profile": profile, "profile_values": prof,
+                    "nominal_mass_flow_kg_s": nominal,
+                    "gas": list(gas.values()), "runs": run_list, "sweeps": sweeps,
+                    "checks": checks})

@@ -1,6 +1,8 @@
 """Reader for the per-impact CSV written by `fix wear/siem ... impacts impacts_*.csv`.
 
-File format (docs/post.md, "Input: impact CSV"): `# key = value` comment lines with at least
+File format (docs/post.md, "Input: impact CSV"): from version 2 on the first line is
+`# schema: erodem.wear_siem.impacts 2` (a file without it is version 1, the same layout
+otherwise); `# key = value` comment lines with at least
 window_start_s and window_end_s (s; the sub-window the file covers), optionally mesh, time and
 impacts (the row count), then the header row
     time_s,particle,tri,x_m,y_m,z_m,nx,ny,nz,vx_m_s,vy_m_s,vz_m_s,speed_m_s,normal_speed_m_s,
@@ -28,6 +30,8 @@ import numpy as np
 
 from .errors import PostError
 from .wearfile import parse_number, read_fix_csv
+
+IMPACT_SCHEMA = "erodem.wear_siem.impacts"   # the schema line of version 2 (wearfile.schema_version)
 
 COLUMNS = ("time_s", "particle", "tri", "x_m", "y_m", "z_m", "nx", "ny", "nz", "vx_m_s",
            "vy_m_s", "vz_m_s", "speed_m_s", "normal_speed_m_s", "tangential_speed_m_s",
@@ -75,7 +79,8 @@ def read_impact_csv(path):
     """Read one impact file; errors name the file, line and column (EmptyImpactWindow for a
     fill-time file)."""
     path = str(path)
-    meta, header, rows, t0, t1 = read_fix_csv(path, "impact file", COLUMNS, REQUIRED)
+    meta, header, rows, t0, t1 = read_fix_csv(path, "impact file", COLUMNS, REQUIRED,
+                                              IMPACT_SCHEMA)
     if not t1 > t0:
         if rows:
             raise PostError(f"{path}: window_end_s = {t1} <= window_start_s = {t0} but the file "
@@ -186,7 +191,7 @@ def read_impacts(paths, quiet=False):
             parts.append(read_impact_csv(p))
         except EmptyImpactWindow as e:
             if not quiet:
-                print(f"erodem_post: note: skipped {e}", file=sys.stderr)
+                print(f"erodem.post: note: skipped {e}", file=sys.stderr)
     if not parts:
         raise PostError(f"{paths[0]}...: no impact file with a window (all have "
                         "window_end_s <= window_start_s)")

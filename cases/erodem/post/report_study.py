@@ -1,4 +1,5 @@
-"""The study manifest `STUDY/study.json` (schema erodem-study/1) read by erodem-report.
+"""The study manifest `STUDY/study.json` (schema erodem.study, read by study_json) as erodem-report
+and erodem-penetration use it.
 
 It names the study, its profile (free-form values printed in the report), the paper's particle
 mass flow, the gas cases, the particle runs (each an erodem-case directory, relative to STUDY),
@@ -9,14 +10,13 @@ coupled, so wear is proportional to the feed, and every wear rate in the report 
 rate_scale ("at the paper's mass flow"). Format: docs/report.md.
 """
 
-import json
 import math
 import os
 from dataclasses import dataclass, field
 
 from .errors import PostError
+from .study_json import read_manifest
 
-SCHEMA = "erodem-study/1"
 SIZE, VELOCITY = "diameter_m", "gas_velocity_m_s"
 # `vary` may name the run attribute or the erodem-case key it comes from (erodem.case.study
 # writes the case key).
@@ -100,16 +100,7 @@ def load_study(study_dir):
     path = os.path.join(study_dir, "study.json")
     if not os.path.isdir(study_dir):
         raise PostError(f"{study_dir}: no such study directory")
-    try:
-        with open(path, encoding="utf-8") as f:
-            d = json.load(f)
-    except FileNotFoundError:
-        raise PostError(f"{path}: no study manifest (write study.json, schema {SCHEMA})") from None
-    except (OSError, ValueError) as e:
-        raise PostError(f"{path}: cannot read as JSON ({e})") from None
-    if not isinstance(d, dict) or d.get("schema") != SCHEMA:
-        got = d.get("schema") if isinstance(d, dict) else type(d).__name__
-        raise PostError(f"{path}: schema = {got!r}, expected {SCHEMA!r}")
+    d = read_manifest(path)
     nominal = _num(d, "nominal_mass_flow_kg_s", path)
     gas = []
     for k, g in enumerate(_list(d, "gas", path, required=False)):

@@ -1,6 +1,8 @@
 """Reader for the per-triangle wear CSV written by `fix wear/siem`, and joining of several files.
 
-File format (docs/post.md): `#` comment lines, among them `# key = value` lines with at least
+File format (docs/post.md): from version 2 on the first line is `# schema: erodem.wear_siem.triangles 2`
+(a file without it is version 1, the same layout otherwise); `#` comment lines, among them
+`# key = value` lines with at least
 window_start_s and window_end_s (the accumulation window, s); flow_pressure_Pa, k,
 wall_density_kg_m3, time and the mesh id are read when present. Then the header row
     tri,cx_m,cy_m,cz_m,nx,ny,nz,area_m2,E_shear_J,W_m3,impacts,rate_m_s,mass_rate_kg_m2_s
@@ -13,12 +15,19 @@ sub-windows). Sub-windows feed the batch-means uncertainty of the binned curves.
 """
 
 import math
+import re
 import sys
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from .errors import PostError
+
+# The first line of the fix's CSV files from version 2 on: `# schema: NAME VERSION`. A file without
+# it is version 1 (written before the line existed); the layout of versions 1 and 2 is the same.
+WEAR_SCHEMA = "erodem.wear_siem.triangles"
+FIX_CSV_VERSION = 2          # the newest version of the fix's CSV files this reader knows
+_SCHEMA_LINE = re.compile(r"#\s*schema\s*:")
 
 COLUMNS = ("tri", "cx_m", "cy_m", "cz_m", "nx", "ny", "nz", "area_m2", "E_shear_J", "W_m3",
            "impacts", "rate_m_s", "mass_rate_kg_m2_s")
@@ -90,10 +99,29 @@ def _columns(rows, idx, names, path):
     return data
 
 
-def read_fix_csv(path, what, columns, required):
-    """The layout every CSV of fix wear/siem shares: `# key = value` comment lines, a header row,
-    comma-separated rows (plain numbers, no quoting). Checks that the header has the required
-    columns and that the window lines exist. Returns (meta, header, rows, t0, t1)
+def schema_version(line, path, schema):
+    """Version of a fix CSV from its first line: N for `# schema: <schema> N` (1 <= N <=
+    FIX_CSV_VERSION), 1 for a file without the line; a PostError naming the file otherwise."""
+    if not _SCHEMA_LINE.match(line.strip()):
+        return 1
+    words = line.strip().split(":", 1)[1].split()
+    if len(words) != 2 or not words[1].isdigit():
+        raise PostError(f"{path}:1: schema line {line.strip()!r} is not "
+                        f"'# schema: {schema} VERSION'")
+    name, version = words[0], int(words[1])
+    if name != schema:
+        raise PostError(f"{path}:1: schema {name!r} is not {schema!r}: not this kind of file")
+    if not 1 <= version <= FIX_CSV_VERSION:
+        raise PostError(f"{path}:1: {schema} version {version} is not one this erodem reads "
+                        f"(1 to {FIX_CSV_VERSION}); update erodem")
+    return version
+
+
+def read_fix_csv(path, what, columns, required, schema):
+    """The layout every CSV of fix wear/siem shares: from version 2 on a first line
+    `# schema: <schema> <version>` (checked by schema_version), `# key = value` comment lines, a
+    header row, comma-separated rows (plain numbers, no quoting). Checks that the header has the
+    required columns and that the window lines exist. Returns (meta, header, rows, t0, t1)
     with rows = [(line number, fields)] and t0, t1 = window_start_s, window_end_s."""
     path = str(path)
     meta, header, header_line, rows = {}, None, 0, []
@@ -103,6 +131,8 @@ def read_fix_csv(path, what, columns, required):
         raise PostError(f"{path}: cannot read {what} ({e.strerror})") from None
     with f:
         for lineno, line in enumerate(f, start=1):
+            if lineno == 1:
+                schema_version(line, path, schema)
             s = line.strip()
             if not s:
                 continue
@@ -133,7 +163,7 @@ def read_fix_csv(path, what, columns, required):
 def read_wear_csv(path):
     """Read one wear CSV; errors name the file, line and column."""
     path = str(path)
-    meta, header, rows, t0, t1 = read_fix_csv(path, "wear file", COLUMNS, REQUIRED)
+    meta, header, rows, t0, t1 = read_fix_csv(path, "wear file", COLUMNS, REQUIRED, WEAR_SCHEMA)
     if not t1 > t0:
         raise EmptyWindow(f"{path}: window_end_s = {t1} must be greater than window_start_s = {t0}")
     rho = math.nan
@@ -255,7 +285,7 @@ def read_run(paths, skip_empty_windows=False):
         except EmptyWindow as e:
             if not skip_empty_windows:
                 raise
-            print(f"erodem_post: note: skipped {e}", file=sys.stderr)
+            print(f"erodem.post: note: skipped {e}", file=sys.stderr)
     if not wears:
         raise PostError(f"{paths[0]}...: no wear file with a non-empty accumulation window")
     return assemble(wears)
