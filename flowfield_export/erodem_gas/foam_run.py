@@ -1,30 +1,15 @@
 """Running OpenFOAM and MPI tools: environment, logs, clear errors, residual parsing.
 
-Debian's OpenFOAM binaries find etc/controlDict through WM_PROJECT_DIR; OpenMPI needs the root
-flags and, in containers, no single-copy mechanism (DESIGN.md). Set here so users need not.
+Every tool runs in the environment of erodem_gas.environment (WM_PROJECT_DIR, the OpenMPI flags),
+so users need not source anything.
 """
-import os
 import re
 import shutil
 import subprocess
 import time
 
+from .environment import foam_mpi_env as foam_env
 from .errors import CaseError
-
-FOAM_ENV = {
-    "WM_PROJECT_DIR": "/usr/share/openfoam",
-    "OMPI_ALLOW_RUN_AS_ROOT": "1",
-    "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-    "OMPI_MCA_btl_vader_single_copy_mechanism": "none",
-    "OMPI_MCA_rmaps_base_oversubscribe": "1",
-}
-
-
-def foam_env():
-    env = dict(os.environ)
-    for k, val in FOAM_ENV.items():
-        env.setdefault(k, val)
-    return env
 
 
 def run_tool(args, cwd, log_path, on_line=None):

@@ -8,9 +8,7 @@ import tempfile
 
 import numpy as np
 
-MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-           "OMPI_MCA_btl_vader_single_copy_mechanism": "none",
-           "OMPI_MCA_rmaps_base_oversubscribe": "1", "WM_PROJECT_DIR": "/usr/share/openfoam"}
+from erodem_gas.environment import FOAM_MPI_ENV as MPI_ENV  # OpenFOAM + MPI, the one definition
 
 
 def bin_dir():

@@ -1,11 +1,14 @@
 # tests/plugins: the erodem executable and the plugin styles (liggghts_plugins/).
+# The check scripts import liggghts_log (here) and erodem_gas.environment (the MPI environment).
+set(ERODEM_PLUGIN_TEST_ENV "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}:${ERODEM_PYTHONPATH}")
 find_program(ERODEM_STOCK_LIGGGHTS liggghts PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 set(ERODEM_CLI_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/erodem_cli_checks.py)
 foreach(check stock mpi help)
   add_test(NAME plugins_erodem_${check}
            COMMAND ${ERODEM_PYTHON} ${ERODEM_CLI_CHECKS} ${check} --erodem $<TARGET_FILE:erodem>
                    --liggghts ${ERODEM_STOCK_LIGGGHTS} --mpirun ${MPIEXEC_EXECUTABLE})
-  set_tests_properties(plugins_erodem_${check} PROPERTIES LABELS fast TIMEOUT 120)
+  set_tests_properties(plugins_erodem_${check} PROPERTIES LABELS fast TIMEOUT 120
+                       ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
 endforeach()
 
 # Synthetic linear gas fields (uniform flow + simple shear) for the fix cfd/frozen tests.
@@ -19,7 +22,8 @@ foreach(check relax_stokes relax_schiller settling outside shear_lift magnus spi
   add_test(NAME plugins_cfd_frozen_${check}
            COMMAND ${ERODEM_PYTHON} ${ERODEM_CFD_FROZEN_CHECKS} ${check} --erodem $<TARGET_FILE:erodem>
                    --make-field $<TARGET_FILE:make_box_field> --mpirun ${MPIEXEC_EXECUTABLE})
-  set_tests_properties(plugins_cfd_frozen_${check} PROPERTIES LABELS fast TIMEOUT 120)
+  set_tests_properties(plugins_cfd_frozen_${check} PROPERTIES LABELS fast TIMEOUT 120
+                       ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
 endforeach()
 
 add_subdirectory(wear_siem)  # fix wear/siem

@@ -7,7 +7,8 @@ Runs N dilute 150 um sand spheres (a simple-cubic lattice, no contacts to speak 
 fix's share. The box has no mesh walls, so the step without the fix is cheaper than a U-bend step:
 the overhead printed here is an upper bound for a wall-bounded case with the same particles.
 
-  bench_cfd_frozen.py --erodem build/bin/erodem --make-field build/bin/make_box_field [--steps 2000]
+  PYTHONPATH=flowfield_export tests/plugins/bench_cfd_frozen.py --erodem build/bin/erodem \
+      --make-field build/bin/make_box_field [--steps 2000]     (PYTHONPATH: the MPI environment)
 """
 import argparse
 import os

@@ -1,10 +1,7 @@
-"""What the plugin test scripts share: the MPI environment of scripts/env.sh and LIGGGHTS log
-parsing (the rows of numbers between a thermo header 'Step ...' and 'Loop time')."""
-
-# scripts/env.sh: OpenMPI as root in containers without the single-copy mechanism.
-MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-           "OMPI_MCA_btl_vader_single_copy_mechanism": "none",
-           "OMPI_MCA_rmaps_base_oversubscribe": "1"}
+"""What the plugin test scripts share: the MPI environment (erodem_gas.environment, the one
+definition; the ctest registration puts flowfield_export/ on PYTHONPATH) and LIGGGHTS log parsing
+(the rows of numbers between a thermo header 'Step ...' and 'Loop time')."""
+from erodem_gas.environment import FOAM_MPI_ENV as MPI_ENV  # noqa: F401  (the scripts import it)
 
 
 def thermo(log_path):

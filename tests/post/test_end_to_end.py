@@ -22,6 +22,7 @@ import unittest
 import numpy as np
 
 from erodem.post.post import post_case, read_csv_table
+from erodem_gas.environment import FOAM_MPI_ENV as MPI_ENV  # OpenFOAM + MPI, the one definition
 
 SPEED = 10.0          # m/s along +x
 T_HIT = 1.0e-3        # s, time of every first contact
@@ -29,9 +30,6 @@ MARGIN = 1.0e-4       # s after T_HIT (a rebound moves ~1 mm: no second contact)
 DT = 2.0e-7           # s; contact time pi sqrt(m/kn) = 7e-6 s
 RADIUS = 1.0e-3       # m
 DENSITY = 2500.0      # kg/m3
-MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-           "OMPI_MCA_btl_vader_single_copy_mechanism": "none",
-           "OMPI_MCA_rmaps_base_oversubscribe": "1", "WM_PROJECT_DIR": "/usr/share/openfoam"}
 
 LIGGGHTS_INPUT = """atom_style granular
 atom_modify map array sort 0 0

@@ -7,5 +7,5 @@ foreach(check oblique normal conditions touched window mpi restart lifecycle err
            COMMAND ${ERODEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_wear_siem.py ${check}
                    --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE})
   set_tests_properties(plugins_wear_siem_${check} PROPERTIES LABELS fast TIMEOUT 120
-                       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/..")  # liggghts_log
+                       ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")  # tests/plugins/CMakeLists.txt
 endforeach()
