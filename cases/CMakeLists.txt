@@ -2,7 +2,8 @@
 # (templates/, studies, workflow/, committed results). The packages stay in the source tree; each
 # command in build/bin is generated from the one wrapper template python-command.in, which puts
 # the two package roots (ERODEM_PYTHONPATH: cases/, flowfield_export/) on PYTHONPATH and runs
-# its module with ERODEM_PYTHON. Conventions and outputs: docs/erodem_case.md, docs/post.md, docs/report.md.
+# its module with ERODEM_PYTHON. Conventions and outputs: docs/erodem_case.md, docs/post.md,
+# docs/report.md.
 set(ERODEM_PYTHON_COMMANDS
     "erodem-case=erodem.case"                    # new, run (the stages), link-gas
     "erodem-post=erodem.post.post"               # one run: wear vs bend angle, wall map, peaks

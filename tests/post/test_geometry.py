@@ -127,7 +127,7 @@ class OtherFrames(unittest.TestCase):
         dphi = (ph - m["phi_deg"] + 180.0) % 360.0 - 180.0
         self.assertLess(np.max(np.abs(dphi)), 15.0)                           # cells 30 deg
 
-    def test_agrees_with_erodem_case_bend_json(self):
+    def test_agrees_with_the_bend_json_of_the_mesh_stage(self):
         cg = Bend(diameter=0.041, radius=0.041 * 3.25, angle_deg=180.0, inlet_length=0.82,
                   outlet_length=0.82, gravity=(0.0, 0.0, -9.81))
         b = BendGeometry.from_dict(cg.description(), source="erodem-case description")
