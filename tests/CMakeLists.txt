@@ -2,6 +2,7 @@
 # Each subdirectory tests one part; reference data sits next to its test with its source named.
 add_subdirectory(physics)
 add_subdirectory(superquadric)
+add_subdirectory(contact)
 add_subdirectory(field)
 add_subdirectory(casegen)
 add_subdirectory(plugins)
