@@ -7,5 +7,6 @@ foreach(check impacts crossing corner mpi restart stock errors)
            COMMAND ${ERODEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_facet_edges.py ${check}
                    --erodem $<TARGET_FILE:erodem> --liggghts ${ERODEM_STOCK_LIGGGHTS}
                    --mpirun ${MPIEXEC_EXECUTABLE})
-  set_tests_properties(plugins_wall_gran_facets_${check} PROPERTIES LABELS fast TIMEOUT 180)
+  set_tests_properties(plugins_wall_gran_facets_${check} PROPERTIES LABELS fast TIMEOUT 180
+                       ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")  # tests/plugins/CMakeLists.txt
 endforeach()

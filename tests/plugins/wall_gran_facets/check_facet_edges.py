@@ -40,10 +40,10 @@ import tempfile
 
 import numpy as np
 
+import facet_geometry as fg
+from liggghts_log import MPI_ENV, thermo  # tests/plugins (PYTHONPATH of the ctest registration)
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.dirname(HERE))  # tests/plugins: shared log helpers
-from liggghts_log import MPI_ENV, thermo  # noqa: E402
-import facet_geometry as fg  # noqa: E402
 
 DIAMETER, DENSITY = 150e-6, 2650.0          # m, kg/m3 (Table 1)
 RADIUS = 0.5 * DIAMETER
