@@ -29,6 +29,7 @@ add_custom_target(erodem_model_styles DEPENDS ${ERODEM_MODEL_STYLE_HEADERS})
 file(GLOB ERODEM_STYLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM ERODEM_STYLE_SOURCES
      ${CMAKE_CURRENT_SOURCE_DIR}/erodem_main.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/atom_style_interposition.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/style_registry.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/erodem_styles.cpp)
 # Sources that include LIGGGHTS' VTK dump headers (none yet) go here, they need -DLAMMPS_VTK.
@@ -44,6 +45,8 @@ target_include_directories(erodem_plugins SYSTEM PUBLIC ${ERODEM_GENERATED_DIR} 
 target_link_libraries(erodem_plugins PUBLIC ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
 # Styles use the frozen field and the physics correlations (coupling/).
 target_link_libraries(erodem_plugins PUBLIC erodem_field erodem_physics)
+# atom_style superquadric takes its geometry from coupling/superquadric.
+target_link_libraries(erodem_plugins PUBLIC erodem_superquadric)
 target_compile_options(erodem_plugins PRIVATE -Wall -Wextra)
 if(ERODEM_VTK_SOURCES)
   set_source_files_properties(${ERODEM_VTK_SOURCES} PROPERTIES COMPILE_DEFINITIONS LAMMPS_VTK)
@@ -56,6 +59,9 @@ foreach(flag SUPERQUADRIC_ACTIVE_FLAG NONSPHERICAL_ACTIVE_FLAG LIGGGHTS_DEBUG)
 endforeach()
 
 # --- the executable --------------------------------------------------------------------------------
-add_executable(erodem erodem_main.cpp)
-target_link_libraries(erodem PRIVATE erodem_plugins)
+# atom_style_interposition.cpp defines LAMMPS_NS::Atom::new_avec, which must be in the executable
+# itself to take precedence over libliggghts' definition (a static-library member would not be
+# linked: nothing in erodem references it).
+add_executable(erodem erodem_main.cpp atom_style_interposition.cpp)
+target_link_libraries(erodem PRIVATE erodem_plugins ${CMAKE_DL_LIBS})
 target_compile_options(erodem PRIVATE -Wall -Wextra)

@@ -4,7 +4,9 @@
 #include "style_registry.h"
 
 #include "command_reset_time.h"
+#include "command_set.h"
 #include "fix_cfd_frozen.h"
+#include "fix_nve_superquadric.h"
 #include "fix_wear_siem.h"
 
 namespace erodem::plugins {
@@ -15,6 +17,10 @@ const std::vector<StyleEntry>& plugin_styles() {
                                             "(docs/fix_cfd_frozen.md)"),
       fix_style<FixWearSiem>("wear/siem", "SIEM shear-impact-energy wear per triangle of mesh walls "
                                           "(docs/fix_wear_siem.md)"),
+      fix_style<FixNveSuperquadric>("nve/superquadric", "rigid-body integration of atom_style "
+                                                        "superquadric (docs/fix_nve_superquadric.md)"),
+      command_override<CommandSet>("set", "stock set plus shape/blockiness/quat for atom_style "
+                                          "superquadric (docs/atom_style_superquadric.md)"),
       command_style<CommandResetTime>("reset_time", "set the simulated time of the current step, "
                                                     "e.g. after read_restart (docs/erodem.md)"),
   };

@@ -32,7 +32,7 @@ void insert(LAMMPS_NS::LAMMPS* lmp, Map& map, const StyleEntry& entry, Creator c
                             entry.name + "' has no creator (registry table error)";
     lmp->error->all(FLERR, msg.c_str());
   }
-  if (map.count(entry.name) != 0) {
+  if (map.count(entry.name) != 0 && !entry.replaces_stock) {
     const std::string msg = std::string("erodem: plugin ") + kind_name(entry.kind) + " '" +
                             entry.name + "' would replace the LIGGGHTS style of that name";
     lmp->error->all(FLERR, msg.c_str());

@@ -30,6 +30,8 @@ struct StyleEntry {
   StyleKind kind;
   const char* name;     // as typed in the input script, e.g. "cfd/frozen"
   const char* summary;  // one line for `erodem -h`
+  // Commands only: replaces the LIGGGHTS command of that name (which it must extend, not change).
+  bool replaces_stock = false;
   // Exactly the creator matching `kind` is set.
   FixCreator fix = nullptr;
   ComputeCreator compute = nullptr;
@@ -81,11 +83,20 @@ StyleEntry command_style(const char* name, const char* summary) {
   return e;
 }
 
+// A command that takes the place of the stock command of the same name (e.g. `set`, which must
+// learn the superquadric keywords and hands all others to the stock class).
+template <typename T>
+StyleEntry command_override(const char* name, const char* summary) {
+  StyleEntry e = command_style<T>(name, summary);
+  e.replaces_stock = true;
+  return e;
+}
+
 // The table (defined in erodem_styles.cpp).
 const std::vector<StyleEntry>& plugin_styles();
 
 // Inserts every table entry into lmp's style maps. A name that LIGGGHTS already defines is an
-// error (a plugin must not silently shadow a stock style).
+// error (a plugin must not silently shadow a stock style), except for a command_override.
 void register_plugin_styles(LAMMPS_NS::LAMMPS* lmp);
 
 // `erodem -h`: LIGGGHTS' own help text on lmp->screen, then the plugin styles.
