@@ -23,3 +23,13 @@ foreach(check relax_stokes relax_schiller settling outside shear_lift magnus spi
 endforeach()
 
 add_subdirectory(wear_siem)  # fix wear/siem
+
+# atom_style superquadric, its set keywords and fix nve/superquadric: analytic rigid-body references,
+# MPI, restart, dump columns and bad input (superquadric_checks.py).
+set(ERODEM_SUPERQUADRIC_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/superquadric_checks.py)
+foreach(check binding dump top flip mpi restart errors)
+  add_test(NAME plugins_superquadric_${check}
+           COMMAND ${ERODEM_PYTHON} ${ERODEM_SUPERQUADRIC_CHECKS} ${check} --erodem $<TARGET_FILE:erodem>
+                   --liggghts ${ERODEM_STOCK_LIGGGHTS} --mpirun ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(plugins_superquadric_${check} PROPERTIES LABELS fast TIMEOUT 180)
+endforeach()

@@ -86,10 +86,10 @@ def check_mpi(args):
 def registry_entries():
     """(kind, name) of every table line in erodem_styles.cpp, e.g. fix_style<...>("cfd/frozen"."""
     kinds = {"fix_style": "fix", "compute_style": "compute", "pair_style": "pair_style",
-             "command_style": "command"}
+             "command_style": "command", "command_override": "command"}
     text = open(REGISTRY).read()
     return [(kinds[m.group(1)], m.group(2))
-            for m in re.finditer(r"\b(fix_style|compute_style|pair_style|command_style)\s*<[^>]*>"
+            for m in re.finditer(r"\b(fix_style|compute_style|pair_style|command_style|command_override)\s*<[^>]*>"
                                  r"\s*\(\s*\"([^\"]+)\"", text)]
 
 
