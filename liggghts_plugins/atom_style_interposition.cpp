@@ -1,4 +1,4 @@
-// `atom_style superquadric` in an unmodified Debian LIGGGHTS 3.8 (research: docs/atom_style_superquadric.md).
+// `atom_style superquadric` in an unmodified Debian LIGGGHTS 3.8 (docs/erodem.md, docs/atom_style_superquadric.md).
 //
 // Why this file exists: atom styles have no registry in LIGGGHTS. `Atom::create_avec` (atom_style,
 // read_restart) asks `Atom::new_avec(style, suffix, sflag)` for the AtomVec, a compiled-in if/else
