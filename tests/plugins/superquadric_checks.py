@@ -21,7 +21,9 @@ with values computed here, independently of erodem's geometry library:
                 omega against an RK4 integration of Euler's equations written here (step dt/4),
                 the flip times (sign changes of omega2) and the whole body-frame history.
   mpi           4 particles of different shapes, moving and spinning across the boundary between 2
-                ranks: the same dump (shape, mass, quaternion, omega, angmom, x) as on 1 rank.
+                ranks, and 2 colliding across it under pair gran (bounding spheres; the force on
+                each uses its partner's ghost copy): the same dump (shape, mass, quaternion,
+                omega, angmom, x) as on 1 rank.
   restart       run N + write_restart + read_restart + run N = run 2N (shape, orientation, angular
                 momentum carried over), and write_data + read_data gives back shapes and densities.
   errors        bad input is refused with a message naming the keyword, value or style.
@@ -308,8 +310,22 @@ def check_flip(args, tmp):
                                                  hist_err))
 
 
-def moving_script(name, steps, procs=None, read_restart=None, write_restart=None, write_data=None):
-    """4 particles of different shapes crossing x = 0.005 (the 2-rank boundary) while spinning."""
+# Two more bodies on a head-on course across x = 0.005 (z = 8 mm, clear of the 4 others): with
+# pair gran (contact of the bounding spheres) each rank's force uses the other rank's ghost copy
+# of the partner (radius, mass), so a wrong border exchange changes the rebound.
+COLLIDING = [(0.0040, 0.3, (5e-4, 3e-4, 3e-4), (2, 2), (0, 40, 0), "0 0 1 20"),
+             (0.0060, -0.3, (3e-4, 3e-4, 3e-4), (4, 4), (0, 0, -30), "1 0 0 45")]
+PAIR_GRAN = ["fix m1 all property/global youngsModulus peratomtype 5.e6",
+             "fix m2 all property/global poissonsRatio peratomtype 0.45",
+             "fix m3 all property/global coefficientRestitution peratomtypepair 1 0.8",
+             "fix m4 all property/global coefficientFriction peratomtypepair 1 0.5",
+             "pair_style gran model hertz tangential history", "pair_coeff * *"]
+
+
+def moving_script(name, steps, procs=None, read_restart=None, write_restart=None, write_data=None,
+                  collide=False):
+    """4 particles of different shapes crossing x = 0.005 (the 2-rank boundary) while spinning;
+    with collide, also the COLLIDING pair under pair gran."""
     if read_restart:
         lines = ["atom_modify map array sort 0 0", "read_restart %s" % read_restart,
                  "neighbor 0.001 bin", "neigh_modify delay 0", "communicate single vel yes"]
@@ -324,6 +340,13 @@ def moving_script(name, steps, procs=None, read_restart=None, write_restart=None
                       "set atom %d shape %r %r %r blockiness %r %r density 2500 quat %s "
                       "omegax %r omegay %r omegaz %r vx %r vy 0.05" % (
                           (k + 1,) + shape + block + (quat,) + w + (vx,))]
+        if collide:
+            for k, (x, vx, shape, block, w, quat) in enumerate(COLLIDING):
+                lines += ["create_atoms 1 single %r 0.005 0.008 units box" % x,
+                          "set atom %d shape %r %r %r blockiness %r %r density 2500 quat %s "
+                          "omegax %r omegay %r omegaz %r vx %r" % (
+                              (k + 5,) + shape + block + (quat,) + w + (vx,))]
+            lines += PAIR_GRAN
     lines += ["timestep 2e-6", "fix integr all nve/superquadric"] + dump_lines(250, name)
     lines.append("run %d" % steps)
     if write_restart:
@@ -343,24 +366,29 @@ def compare(f1, f2, columns=COLUMNS):
 
 def check_mpi(args, tmp):
     steps = 5000   # 0.01 s: every particle crosses x = 0.005 (|vx| >= 0.2 m/s, start 0.5-1 mm away)
-    run_input(args.erodem, args, tmp, moving_script("mpi1", steps), "mpi1")
-    _, text = run_input(args.erodem, args, tmp, moving_script("mpi2", steps, procs="2 1 1"), "mpi2",
-                        np_=2)
+    run_input(args.erodem, args, tmp, moving_script("mpi1", steps, collide=True), "mpi1")
+    _, text = run_input(args.erodem, args, tmp, moving_script("mpi2", steps, procs="2 1 1",
+                                                              collide=True), "mpi2", np_=2)
     if "2 by 1 by 1 MPI processor grid" not in text:
         sys.exit("FAIL mpi: expected a 2 by 1 by 1 processor grid")
     d1, d2 = read_dump(os.path.join(tmp, "dump.mpi1")), read_dump(os.path.join(tmp, "dump.mpi2"))
     first, last = d1[0], d1[max(d1)]
-    crossed = np.sign(first["x"] - 0.005) != np.sign(last["x"] - 0.005)
+    crossed = np.sign(first["x"][:4] - 0.005) != np.sign(last["x"][:4] - 0.005)
     if not crossed.all():
         sys.exit("FAIL mpi: not every particle crossed x = 0.005 (x %s -> %s)"
-                 % (first["x"], last["x"]))
+                 % (first["x"][:4], last["x"][:4]))
+    if not (np.sign(first["vx"][4:]) != np.sign(last["vx"][4:])).all():
+        sys.exit("FAIL mpi: the colliding pair did not rebound (vx %s -> %s)"
+                 % (first["vx"][4:], last["vx"][4:]))
     if sorted(d1) != sorted(d2):
         sys.exit("FAIL mpi: dumped steps differ")
+    # Newton off: on 2 ranks each rank evaluates the pair force itself (round-off only).
     worst = max(compare(d1[s], d2[s]) for s in d1)
-    if worst > 1e-12:
+    if worst > 1e-10:
         sys.exit("FAIL mpi: 2-rank dump differs from 1-rank by %.1e relative" % worst)
-    print("OK mpi: 4 particles crossed the rank boundary; 1 and 2 ranks agree to %.1e (all %d "
-          "columns, %d frames)" % (worst, len(COLUMNS), len(d1)))
+    print("OK mpi: 4 particles crossed the rank boundary, a pair collided across it (vx %s -> %s); "
+          "1 and 2 ranks agree to %.1e (all %d columns, %d frames)"
+          % (first["vx"][4:], last["vx"][4:], worst, len(COLUMNS), len(d1)))
 
 
 def check_restart(args, tmp):
