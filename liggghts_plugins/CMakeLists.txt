@@ -30,6 +30,7 @@ file(GLOB ERODEM_STYLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 list(REMOVE_ITEM ERODEM_STYLE_SOURCES
      ${CMAKE_CURRENT_SOURCE_DIR}/erodem_main.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/error_without_tips.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/atom_style_interposition.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/style_registry.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/erodem_styles.cpp)
 # Sources that include LIGGGHTS' VTK dump headers (none yet) go here, they need -DLAMMPS_VTK.
@@ -43,8 +44,10 @@ add_dependencies(erodem_plugins erodem_model_styles)
 target_include_directories(erodem_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(erodem_plugins SYSTEM PUBLIC ${ERODEM_GENERATED_DIR} ${LIGGGHTS_INCLUDE_DIR})
 target_link_libraries(erodem_plugins PUBLIC ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
-# Styles use the frozen field, the physics correlations and the contact geometry (coupling/).
-target_link_libraries(erodem_plugins PUBLIC erodem_field erodem_physics erodem_contact)
+# Styles use the frozen field, the physics correlations, the contact geometry and the
+# superquadric geometry (coupling/).
+target_link_libraries(erodem_plugins PUBLIC erodem_field erodem_physics erodem_contact
+                      erodem_superquadric)
 target_compile_options(erodem_plugins PRIVATE -Wall -Wextra)
 if(ERODEM_VTK_SOURCES)
   set_source_files_properties(${ERODEM_VTK_SOURCES} PROPERTIES COMPILE_DEFINITIONS LAMMPS_VTK)
@@ -57,8 +60,10 @@ foreach(flag SUPERQUADRIC_ACTIVE_FLAG NONSPHERICAL_ACTIVE_FLAG LIGGGHTS_DEBUG)
 endforeach()
 
 # --- the executable --------------------------------------------------------------------------------
-# error_without_tips.cpp replaces LIGGGHTS' error functions by symbol interposition: it must be
-# in the executable itself (see the file).
-add_executable(erodem erodem_main.cpp error_without_tips.cpp)
+# Two files replace library symbols by interposition and must be in the executable itself (a
+# static-library member would not be linked: nothing in erodem references them):
+# error_without_tips.cpp LIGGGHTS' error functions, atom_style_interposition.cpp
+# LAMMPS_NS::Atom::new_avec (atom_style superquadric).
+add_executable(erodem erodem_main.cpp error_without_tips.cpp atom_style_interposition.cpp)
 target_link_libraries(erodem PRIVATE erodem_plugins ${CMAKE_DL_LIBS})
 target_compile_options(erodem PRIVATE -Wall -Wextra)

@@ -111,6 +111,15 @@ inline StyleEntry replacing_stock(StyleEntry e) {
   return e;
 }
 
+// A command that takes the place of the stock command of the same name (e.g. `set`, which must
+// learn the superquadric keywords and hands all others to the stock class).
+template <typename T>
+StyleEntry command_override(const char* name, const char* summary) {
+  StyleEntry e = command_style<T>(name, summary);
+  e.replaces_stock = true;
+  return e;
+}
+
 // The table (defined in erodem_styles.cpp).
 const std::vector<StyleEntry>& plugin_styles();
 
