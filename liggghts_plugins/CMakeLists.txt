@@ -25,10 +25,12 @@ add_custom_target(erodem_model_styles DEPENDS ${ERODEM_MODEL_STYLE_HEADERS})
 
 # --- plugin library --------------------------------------------------------------------------------
 # Every style is a <kind>_<name>.{h,cpp} pair (plus any helper sources) in this directory: all
-# *.cpp except the executable's main go into the library, so adding a style needs no edit here.
+# *.cpp except the executable's own two go into the library, so adding a style needs no edit here.
 file(GLOB ERODEM_STYLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM ERODEM_STYLE_SOURCES
      ${CMAKE_CURRENT_SOURCE_DIR}/erodem_main.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/error_without_tips.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/atom_style_interposition.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/style_registry.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/erodem_styles.cpp)
 # Sources that include LIGGGHTS' VTK dump headers (none yet) go here, they need -DLAMMPS_VTK.
@@ -42,8 +44,10 @@ add_dependencies(erodem_plugins erodem_model_styles)
 target_include_directories(erodem_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(erodem_plugins SYSTEM PUBLIC ${ERODEM_GENERATED_DIR} ${LIGGGHTS_INCLUDE_DIR})
 target_link_libraries(erodem_plugins PUBLIC ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
-# Styles use the frozen field and the physics correlations (coupling/).
-target_link_libraries(erodem_plugins PUBLIC erodem_field erodem_physics)
+# Styles use the frozen field, the physics correlations, the contact geometry and the
+# superquadric geometry (coupling/).
+target_link_libraries(erodem_plugins PUBLIC erodem_field erodem_physics erodem_contact
+                      erodem_superquadric)
 target_compile_options(erodem_plugins PRIVATE -Wall -Wextra)
 if(ERODEM_VTK_SOURCES)
   set_source_files_properties(${ERODEM_VTK_SOURCES} PROPERTIES COMPILE_DEFINITIONS LAMMPS_VTK)
@@ -56,6 +60,10 @@ foreach(flag SUPERQUADRIC_ACTIVE_FLAG NONSPHERICAL_ACTIVE_FLAG LIGGGHTS_DEBUG)
 endforeach()
 
 # --- the executable --------------------------------------------------------------------------------
-add_executable(erodem erodem_main.cpp)
-target_link_libraries(erodem PRIVATE erodem_plugins)
+# Two files replace library symbols by interposition and must be in the executable itself (a
+# static-library member would not be linked: nothing in erodem references them):
+# error_without_tips.cpp LIGGGHTS' error functions, atom_style_interposition.cpp
+# LAMMPS_NS::Atom::new_avec (atom_style superquadric).
+add_executable(erodem erodem_main.cpp error_without_tips.cpp atom_style_interposition.cpp)
+target_link_libraries(erodem PRIVATE erodem_plugins ${CMAKE_DL_LIBS})
 target_compile_options(erodem PRIVATE -Wall -Wextra)

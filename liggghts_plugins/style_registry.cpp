@@ -32,9 +32,11 @@ void insert(LAMMPS_NS::LAMMPS* lmp, Map& map, const StyleEntry& entry, Creator c
                             entry.name + "' has no creator (registry table error)";
     lmp->error->all(FLERR, msg.c_str());
   }
-  if (map.count(entry.name) != 0) {
+  if ((map.count(entry.name) != 0) != entry.replaces_stock) {
     const std::string msg = std::string("erodem: plugin ") + kind_name(entry.kind) + " '" +
-                            entry.name + "' would replace the LIGGGHTS style of that name";
+                            entry.name + (entry.replaces_stock
+                                              ? "' is to replace a LIGGGHTS style that does not exist"
+                                              : "' would replace the LIGGGHTS style of that name");
     lmp->error->all(FLERR, msg.c_str());
   }
   map[entry.name] = creator;
@@ -61,15 +63,42 @@ void register_plugin_styles(LAMMPS_NS::LAMMPS* lmp) {
   }
 }
 
+namespace {
+
+void print_entry(std::FILE* out, const StyleEntry& entry) {
+  const std::string style = std::string(kind_name(entry.kind)) + " " + entry.name;
+  std::fprintf(out, "%-32s%s%s\n", style.c_str(), entry.summary,
+               entry.replaces_stock ? " [replaces LIGGGHTS' style]" : "");
+  if (entry.keywords != nullptr) {
+    print_keyword_table(out, *entry.keywords(), "    ");
+    std::fprintf(out, "\n");
+  }
+}
+
+}  // namespace
+
 void print_plugin_styles(std::FILE* out) {
   if (out == nullptr) return;
   std::fprintf(out, "* erodem plugin styles (see docs/erodem.md):\n\n");
   if (plugin_styles().empty()) std::fprintf(out, "(none registered)\n");
-  for (const StyleEntry& entry : plugin_styles()) {
-    const std::string style = std::string(kind_name(entry.kind)) + " " + entry.name;
-    std::fprintf(out, "%-32s%s\n", style.c_str(), entry.summary);
-  }
+  for (const StyleEntry& entry : plugin_styles()) print_entry(out, entry);
   std::fprintf(out, "\n");
+}
+
+bool print_plugin_style(std::FILE* out, const std::string& name) {
+  for (const StyleEntry& entry : plugin_styles()) {
+    if (name != entry.name) continue;
+    print_entry(out, entry);
+    return true;
+  }
+  return false;
+}
+
+std::string plugin_style_names() {
+  std::string names;
+  for (const StyleEntry& entry : plugin_styles())
+    names += (names.empty() ? "" : ", ") + std::string(entry.name);
+  return names;
 }
 
 void print_help(LAMMPS_NS::LAMMPS* lmp) {

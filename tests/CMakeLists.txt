@@ -14,6 +14,7 @@ set_tests_properties(slow.solved_ubend PROPERTIES FIXTURES_SETUP solved_ubend LA
                      TIMEOUT 3600)
 add_subdirectory(physics)
 add_subdirectory(superquadric)
+add_subdirectory(contact)
 add_subdirectory(field)
 add_subdirectory(casegen)
 add_subdirectory(plugins)

@@ -3,6 +3,8 @@ import argparse
 import os
 import sys
 
+from erodem_gas.errors import InputError
+
 from . import params
 from .params import CaseError
 
@@ -78,7 +80,7 @@ def cmd_link_gas(args):
 
 
 def build_parser():
-    from .stages import STAGES
+    from .stage_table import STAGES
     p = argparse.ArgumentParser(prog=PROG, description="Pipe-bend cases for erodem: generate a "
                                 "case from a template, then mesh it, solve the gas flow and "
                                 "export field.h5, run the particles with wall wear and "
@@ -127,7 +129,7 @@ def main(argv=None):
     args = build_parser().parse_args(argv)
     try:
         args.func(args)
-    except CaseError as e:
+    except InputError as e:    # CaseError, and BendError from a bad bend.json
         print(f"{PROG}: error: {e}", file=sys.stderr)
         return 1
     except OSError as e:
