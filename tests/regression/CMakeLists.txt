@@ -7,5 +7,5 @@ foreach(check wear_siem cfd_frozen)
                    --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE}
                    --make-field $<TARGET_FILE:make_box_field>)
   set_tests_properties(regression_${check} PROPERTIES LABELS fast TIMEOUT 120
-                       ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/tests/plugins:${PROJECT_SOURCE_DIR}/tests/plugins/wear_siem;PYTHONDONTWRITEBYTECODE=1")
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/tests/plugins:${PROJECT_SOURCE_DIR}/tests/plugins/wear_siem:${ERODEM_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1")
 endforeach()

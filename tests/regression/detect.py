@@ -24,7 +24,8 @@ bitwise equal, as on the machine that made the files, round-off of another compi
 still passes). fix wear/siem writes 10 significant digits, so its file resolves 1e-10.
 
   detect.py CHECK --erodem ERODEM --mpirun MPIRUN [--make-field MAKE_BOX_FIELD]
-      (with tests/plugins and tests/plugins/wear_siem on PYTHONPATH, as ctest sets them)
+      (with tests/plugins, tests/plugins/wear_siem, cases and flowfield_export on PYTHONPATH,
+      as ctest sets them)
       compares a 1-rank run with the reference; exit 1 and the differing values on a change.
       It also checks that the comparison catches a change: the reference with one value moved
       by 10 tolerances must be reported.
@@ -229,7 +230,7 @@ def write_reference(path, check, key, table, measured, tol):
                 f"# tolerance_from = 1-rank vs 2-rank runs of this fixture differ by at most "
                 f"{measured:.3g} x column max; tol = max({SPREAD_FACTOR:g} x that, "
                 f"{TOL_FLOOR:g})\n"
-                f"# regenerate = PYTHONPATH=tests/plugins:tests/plugins/wear_siem "
+                f"# regenerate = PYTHONPATH=tests/plugins:tests/plugins/wear_siem:cases:flowfield_export "
                 f"tests/regression/detect.py {check} --update --erodem build/bin/erodem "
                 f"--mpirun mpirun --make-field build/bin/make_box_field\n")
         f.write(",".join([key] + cols) + "\n")
