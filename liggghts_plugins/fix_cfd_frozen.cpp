@@ -109,6 +109,12 @@ FixCfdFrozen::FixCfdFrozen(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
   } catch (const KeywordError& e) {
     error->all(FLERR, e.what());
   }
+  // The forces here are those of spheres of diameter 2 radius; a superquadric's radius is its
+  // bounding radius, so its drag would be silently wrong until the shape-aware drag exists.
+  if (atom->superquadric_flag)
+    error->all(FLERR, (std::string(kStyle) + ": atom_style superquadric is not supported yet "
+                       "(its forces would be a bounding sphere's); use atom_style sphere")
+                          .c_str());
   try {
     field_ = erodem::field::FrozenField::load(options_.file);
   } catch (const std::exception& e) {  // FieldError, or bad_alloc on a huge corrupt file
