@@ -8,10 +8,19 @@ the one-sided 95 % bootstrap lower bound lie below the true life in at least 90 
 runs (nominal 95 %; a test at 95 % itself would fail a correct code by chance too often), while
 its median stays above half the true life.
 """
+import json
 import math
+import os
+import subprocess
+import tempfile
 import unittest
 
 import numpy as np
+
+import fixtures as fx
+from erodem.post.post import post_files
+from erodem_gas.bend import BendGeometry
+from require import require_tools
 
 from erodem.post.errors import PostError
 from erodem.post.wall_life import patch_rates, patches, wall_life
@@ -123,6 +132,64 @@ class BadInput(unittest.TestCase):
             wall_life(self.c, self.a, np.zeros((0, len(self.a))), 0.1, 1e-3)
         with self.assertRaisesRegex(PostError, "no wear data"):
             wall_life(np.zeros((0, 3)), np.zeros(0), np.zeros((2, 0)), 0.1, 1e-3)
+
+
+class EndToEnd(unittest.TestCase):
+    """erodem-post --wall-thickness on three equal sub-window files of a U-bend wall with a uniform
+    background and a hot spot on the extrados near theta = 35 deg: the life is the hand value
+    0.5 x 3 mm / hot rate, found in the bend on the extrados."""
+
+    HOT_RATE, BACKGROUND = 4e-10, 1e-12   # m/s
+
+    def make_case(self, d):
+        bend = fx.default_bend()
+        bj = os.path.join(d, "bend.json")
+        fx.write_bend_json(bj, bend)
+        m = fx.wall_mesh(bend)
+        c, n, a = fx.triangle_props(m["vertices"])
+        loc = BendGeometry.from_json(bj).locate(c)
+        hot = ((loc.part == 1) & (np.abs(loc.bend_angle_deg - 35) < 4)
+               & (np.abs(loc.circumferential_angle_deg) < 15))
+        self.assertGreater(hot.sum(), 0)
+        rate = np.where(hot, self.HOT_RATE, self.BACKGROUND)
+        files = []
+        for k in range(3):
+            f = os.path.join(d, f"wear_{k}.csv")
+            fx.write_wear_csv(f, c, n, a, rate * a * 0.5, t0=1.0 + 0.5 * k, t1=1.5 + 0.5 * k)
+            files.append(f)
+        return bj, files
+
+    def test_life_and_hot_spot(self):
+        with tempfile.TemporaryDirectory() as d:
+            bj, files = self.make_case(d)
+            # Patches of one triangle (radius below the facet spacing): the hot rate is exact.
+            s = post_files(files, bj, os.path.join(d, "post"), wall_thickness=3e-3,
+                           patch_radius=1e-4)
+            life = s["wall_life"]
+            self.assertEqual(life["refused"], "")
+            self.assertAlmostEqual(life["life_s"] / (0.5 * 3e-3 / self.HOT_RATE), 1.0, places=9)
+            self.assertEqual(life["hot_spot"]["part"], "bend")
+            self.assertLess(abs(life["hot_spot"]["bend_angle_deg"] - 35), 4)
+            self.assertLess(abs(life["hot_spot"]["circumferential_angle_deg"]), 15)
+            self.assertTrue(life["kind"].startswith("relative"))
+            with open(os.path.join(d, "post", "wall_life.json")) as f:
+                self.assertEqual(json.load(f)["life_s"], life["life_s"])
+            self.assertTrue(os.path.isfile(os.path.join(d, "post", "wall_life.csv")))
+
+    def test_command_line_and_bad_thickness(self):
+        require_tools("erodem-post")
+        tool = os.path.join(os.environ["ERODEM_BIN"], "erodem-post")
+        with tempfile.TemporaryDirectory() as d:
+            bj, files = self.make_case(d)
+            r = subprocess.run([tool, "--bend", bj, "--out", os.path.join(d, "post"),
+                                "--wall-thickness", "3e-3", "--patch-radius", "1e-4"] + files,
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("wall life (relative)", r.stdout)
+            r = subprocess.run([tool, "--bend", bj, "--out", os.path.join(d, "post"),
+                                "--wall-thickness", "0"] + files, capture_output=True, text=True)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("thickness = 0.0 m must be > 0", r.stderr)
 
 
 if __name__ == "__main__":

@@ -7,6 +7,7 @@ extrados peaks (erodem.post.peaks) and writes to CASE/post/:
   wear_legs.csv, wear_along_pipe.png   the straight legs (and the bend between them)
   wall_map.csv/.png        unrolled bend wall, bend angle x circumferential angle
   peaks.csv, summary.json  peaks, total wear rates, options used
+  wall_life.json/.csv      with --wall-thickness: remaining wall life (erodem.post.wall_life)
 Conventions and formats: docs/post.md.
 """
 
@@ -19,11 +20,12 @@ import sys
 
 import numpy as np
 
-from erodem_gas.bend import BendGeometry
+from erodem_gas.bend import PART_NAMES, BendGeometry
 
 from . import binning, peaks as peakmod, plotting
 from .errors import InputError, PostError
 from .vtkdump import KINDS as VTK_KINDS, read_vtk_dump
+from .wall_life import DEFAULT_ALLOWED_LOSS, DEFAULT_PATCH_RADIUS_M, wall_life
 from .wearfile import read_run
 
 CASE_BEND = os.path.join("geometry", "bend.json")
@@ -186,6 +188,60 @@ def write_outputs(prof, found, bend, wear, out_dir, title="", mass_flow=None):
     return summary
 
 
+def write_wall_life(wear, subs, bend, out_dir, thickness_m, allowed_loss=DEFAULT_ALLOWED_LOSS,
+                    patch_radius_m=DEFAULT_PATCH_RADIUS_M, mass_scale=1.0, calibrated=False):
+    """wall_life.json (shortest life, lower bound, where, settings) and wall_life.csv (every
+    patch's life) from the run's sub-windows; returns the JSON dict."""
+    batches = subs if subs else [wear]
+    durations = np.array([b.duration for b in batches])
+    if np.ptp(durations) > 1e-9 * durations.max():
+        raise PostError("wall life: the sub-windows differ in length "
+                        f"({durations.min():.6g} to {durations.max():.6g} s); give equal ones")
+    res = wall_life(wear.centroid, wear.area, np.array([b.W for b in batches]),
+                    float(durations.mean()), thickness_m, allowed_loss=allowed_loss,
+                    patch_radius_m=patch_radius_m, mass_scale=mass_scale, impacts=wear.impacts,
+                    calibrated=calibrated)
+    loc = bend.locate(wear.centroid)
+    hot = res.hot_spot
+    where = {}
+    if hot >= 0:
+        part = PART_NAMES[int(loc.part[hot])]
+        where = {"part": part, "triangle": int(wear.tri[hot]),
+                 "centroid_m": [float(v) for v in wear.centroid[hot]],
+                 "circumferential_angle_deg": float(loc.circumferential_angle_deg[hot])}
+        if part == "bend":
+            where["bend_angle_deg"] = float(loc.bend_angle_deg[hot])
+        else:
+            where["axial_m"] = float(loc.axial_m[hot])
+
+    def num(v):
+        return float(v) if v is not None and np.isfinite(v) else None
+
+    out = {"life_s": num(res.life_s), "lower_bound_s": num(res.lower_bound_s),
+           "kind": ("absolute (calibrated flow pressure)" if calibrated else
+                    "relative (uncalibrated: SIEM scales with 1/p, p assumed)"),
+           "refused": res.refused, "hot_spot": where, "hot_rate_m_s": num(res.hot_rate_m_s),
+           "hot_rel_se": num(res.hot_rel_se), "hot_impacts": num(res.hot_impacts),
+           "assumes": "constant wear rate (no change of the wall's shape as it wears), the same "
+                      "flow for the whole life",
+           "settings": res.settings}
+    os.makedirs(out_dir, exist_ok=True)
+    with open(os.path.join(out_dir, "wall_life.json"), "w", encoding="utf-8") as f:
+        json.dump(out, f, indent=2)
+        f.write("\n")
+    in_bend = np.array([PART_NAMES[int(k)] == "bend" for k in loc.part])
+    write_csv(os.path.join(out_dir, "wall_life.csv"),
+              ["tri", "cx_m", "cy_m", "cz_m", "bend_angle_deg", "circumferential_angle_deg",
+               "patch_life_s"],
+              [wear.tri, wear.centroid[:, 0], wear.centroid[:, 1], wear.centroid[:, 2],
+               np.where(in_bend, loc.bend_angle_deg, np.nan), loc.circumferential_angle_deg,
+               np.where(np.isfinite(res.patch_life_s), res.patch_life_s, np.nan)],
+              meta={"kind": out["kind"], "thickness_m": thickness_m, "allowed_loss": allowed_loss,
+                    "patch_radius_m": patch_radius_m, "mass_scale": mass_scale,
+                    "note": "patch_life_s is NaN where the patch has no wear"})
+    return out
+
+
 def case_wear_files(case_dir):
     files = sorted(glob.glob(os.path.join(case_dir, CASE_WEAR_GLOB)))
     if not files:
@@ -213,7 +269,9 @@ def post_files(wear_files, bend_json, out_dir, skip_empty_windows=False,
                n_peaks=peakmod.DEFAULT_N_PEAKS,
                peak_separation_deg=peakmod.DEFAULT_MIN_SEPARATION_DEG,
                peak_prominence=peakmod.DEFAULT_MIN_PROMINENCE, title="", vtk_field=None,
-               vtk_kind="depth", window=None, wall_density=None, mass_flow=None):
+               vtk_kind="depth", window=None, wall_density=None, mass_flow=None,
+               wall_thickness=None, allowed_loss=DEFAULT_ALLOWED_LOSS,
+               patch_radius=DEFAULT_PATCH_RADIUS_M, life_mass_scale=1.0, calibrated=False):
     """Post-process given wear files on a given bend; returns the summary dict.
 
     A single `.vtk` input is a LIGGGHTS mesh dump: vtk_field names its per-triangle field,
@@ -241,7 +299,12 @@ def post_files(wear_files, bend_json, out_dir, skip_empty_windows=False,
                            phi_bin_deg=phi_bin_deg, leg_bin_m=leg_bin_m)
     found = peakmod.find_peaks(prof.extrados.mid, prof.extrados.rate, n=n_peaks,
                                min_separation=peak_separation_deg, min_prominence=peak_prominence)
-    return write_outputs(prof, found, bend, wear, out_dir, title, mass_flow)
+    summary = write_outputs(prof, found, bend, wear, out_dir, title, mass_flow)
+    if wall_thickness is not None:
+        summary["wall_life"] = write_wall_life(wear, subs, bend, out_dir, wall_thickness,
+                                               allowed_loss, patch_radius, life_mass_scale,
+                                               calibrated)
+    return summary
 
 
 def post_case(case_dir, wear_files=None, bend_json=None, out_dir=None, **options):
@@ -277,6 +340,17 @@ def summary_text(s):
                      f"extrados rate = {p['rate_m_s']:.4e} m/s")
     if not s["peaks"]:
         lines.append("no extrados peak (no wear in the band)")
+    life = s.get("wall_life")
+    if life:
+        if life["refused"]:
+            lines.append(f"wall life: none ({life['refused']})")
+        else:
+            h = life["hot_spot"]
+            at = (f"theta = {h['bend_angle_deg']:.1f} deg" if "bend_angle_deg" in h
+                  else f"{h['part']} at {h['axial_m']:.3g} m")
+            lines.append(f"wall life ({life['kind'].split(' ')[0]}): {life['life_s']:.4g} s, "
+                         f"lower bound {life['lower_bound_s']:.4g} s, at {at}, "
+                         f"phi = {h['circumferential_angle_deg']:.1f} deg")
     return "\n".join(lines)
 
 
@@ -316,6 +390,18 @@ def main(argv=None):
                         "(default %(default)s)")
     p.add_argument("--window", type=float, nargs=2, metavar=("START_S", "END_S"),
                    help="accumulation window of a VTK dump, s")
+    p.add_argument("--wall-thickness", type=float, default=None, metavar="M",
+                   help="wall thickness, m: adds the remaining wall life (wall_life.json/.csv)")
+    p.add_argument("--allowed-loss", type=float, default=DEFAULT_ALLOWED_LOSS, metavar="F",
+                   help="fraction of the thickness that may be lost (default %(default)s)")
+    p.add_argument("--patch-radius", type=float, default=DEFAULT_PATCH_RADIUS_M, metavar="M",
+                   help="radius of the patch the penetration rate is averaged over, m "
+                        "(default %(default)s)")
+    p.add_argument("--life-mass-scale", type=float, default=1.0, metavar="S",
+                   help="particle mass flow the life is wanted at over the run's (default 1)")
+    p.add_argument("--calibrated", action="store_true",
+                   help="the run's flow pressure p is calibrated: an absolute life (otherwise "
+                        "it is labelled relative)")
     p.add_argument("--title", default="", help="title of the figures")
     p.add_argument("-q", "--quiet", action="store_true", help="do not print the summary")
     a = p.parse_args(argv)
@@ -323,7 +409,9 @@ def main(argv=None):
                 leg_bin_m=a.leg_bin_m, n_peaks=a.peaks, peak_separation_deg=a.peak_separation_deg,
                 peak_prominence=a.peak_prominence, title=a.title, vtk_field=a.vtk_field,
                 vtk_kind=a.vtk_kind, window=a.window, wall_density=a.wall_density,
-                mass_flow=a.mass_flow)
+                mass_flow=a.mass_flow, wall_thickness=a.wall_thickness,
+                allowed_loss=a.allowed_loss, patch_radius=a.patch_radius,
+                life_mass_scale=a.life_mass_scale, calibrated=a.calibrated)
     try:
         if len(a.inputs) == 1 and os.path.isdir(a.inputs[0]):
             s = post_case(a.inputs[0], bend_json=a.bend, out_dir=a.out, **opts)
