@@ -112,6 +112,15 @@ class Statistical(unittest.TestCase):
         self.assertIn("relative s.e.", res.refused)
 
 
+class NoWear(unittest.TestCase):
+    def test_a_wall_without_wear_gets_no_life_and_says_why(self):
+        c, a = plate(5)
+        res = wall_life(c, a, np.zeros((3, len(a))), 0.1, 1e-3)
+        self.assertTrue(math.isnan(res.life_s))
+        self.assertIn("no wear recorded", res.refused)
+        self.assertEqual(res.hot_spot, -1)
+
+
 class BadInput(unittest.TestCase):
     def setUp(self):
         self.c, self.a = plate(5)

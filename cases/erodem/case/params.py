@@ -84,6 +84,12 @@ PARAMS = [
            "target initial residual of U, k, epsilon"),
     _param("cfd.report_every", "int", 50, "iterations", ">= 1", lambda v: v >= 1,
            "print residuals every this many iterations"),
+    # wall (remaining wall life in the post stage, docs/post.md)
+    _param("wall.thickness", "float", 3e-3, "m", "> 0", _positive,
+           "wall thickness for the remaining wall life (paper: not given; 3 mm, a thin conveying "
+           "pipe)"),
+    _param("wall.allowed_loss", "float", 0.5, "-", "0 < f <= 1", lambda v: 0 < v <= 1,
+           "fraction of the thickness that may be lost before the wall counts as worn through"),
 ]
 # [particles] and [dem]: the dem stage's keys (dem_params.py)
 from .dem_params import DEM_PARAMS  # noqa: E402

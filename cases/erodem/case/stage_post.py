@@ -5,7 +5,8 @@ writes DIR/post/: wear_vs_angle.csv/.png (extrados band and whole circumference 
 angle), wear_legs.csv, wear_along_pipe.png, wall_map.csv/.png, peaks.csv, summary.json, and,
 with the case's particle mass flow, the penetration per mass of sand (m/kg: rate / mass flow,
 wear_per_mass_vs_angle.png), the measure of the elbow validation that does not depend on how
-much sand a run feeds.
+much sand a run feeds; and the remaining wall life at [wall] thickness and allowed_loss
+(post/wall_life.json/.csv; relative, the flow pressure being uncalibrated).
 """
 import os
 
@@ -17,7 +18,9 @@ def run(case_dir, v, options, printer):
     from erodem.post import InputError
     from erodem.post.post import post_case, summary_text
     try:
-        s = post_case(case_dir, mass_flow=v["particles.mass_flow"])
+        s = post_case(case_dir, mass_flow=v["particles.mass_flow"],
+                      wall_thickness=v["wall.thickness"], allowed_loss=v["wall.allowed_loss"],
+                      life_optional=True)
     except InputError as e:
         raise CaseError(f"post: {e}")
     for line in summary_text(s).splitlines():

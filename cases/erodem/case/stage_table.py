@@ -53,7 +53,8 @@ STAGES = [
           "erodem: particles fed through the inlet, wear on the wall, mass balance", DEM_SECTIONS),
     Stage("post", [summary_path("dem")], ["post/summary.json", summary_path("post")],
           "erodem.case.stage_post",
-          "erodem-post: extrados wear vs bend angle, wall map, peaks, totals", DEM_SECTIONS),
+          "erodem-post: extrados wear vs bend angle, wall map, peaks, totals, wall life",
+          DEM_SECTIONS + ("wall",)),
 ]
 STAGE_NAMES = [s.name for s in STAGES]
 

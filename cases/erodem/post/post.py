@@ -194,7 +194,8 @@ def write_wall_life(wear, subs, bend, out_dir, thickness_m, allowed_loss=DEFAULT
     patch's life) from the run's sub-windows; returns the JSON dict."""
     batches = subs if subs else [wear]
     durations = np.array([b.duration for b in batches])
-    if np.ptp(durations) > 1e-9 * durations.max():
+    # Sub-windows end on time steps, so equal ones differ by up to a step (~1e-5 relative).
+    if np.ptp(durations) > 1e-3 * durations.max():
         raise PostError("wall life: the sub-windows differ in length "
                         f"({durations.min():.6g} to {durations.max():.6g} s); give equal ones")
     res = wall_life(wear.centroid, wear.area, np.array([b.W for b in batches]),
@@ -271,7 +272,8 @@ def post_files(wear_files, bend_json, out_dir, skip_empty_windows=False,
                peak_prominence=peakmod.DEFAULT_MIN_PROMINENCE, title="", vtk_field=None,
                vtk_kind="depth", window=None, wall_density=None, mass_flow=None,
                wall_thickness=None, allowed_loss=DEFAULT_ALLOWED_LOSS,
-               patch_radius=DEFAULT_PATCH_RADIUS_M, life_mass_scale=1.0, calibrated=False):
+               patch_radius=DEFAULT_PATCH_RADIUS_M, life_mass_scale=1.0, calibrated=False,
+               life_optional=False):
     """Post-process given wear files on a given bend; returns the summary dict.
 
     A single `.vtk` input is a LIGGGHTS mesh dump: vtk_field names its per-triangle field,
@@ -301,9 +303,16 @@ def post_files(wear_files, bend_json, out_dir, skip_empty_windows=False,
                                min_separation=peak_separation_deg, min_prominence=peak_prominence)
     summary = write_outputs(prof, found, bend, wear, out_dir, title, mass_flow)
     if wall_thickness is not None:
-        summary["wall_life"] = write_wall_life(wear, subs, bend, out_dir, wall_thickness,
-                                               allowed_loss, patch_radius, life_mass_scale,
-                                               calibrated)
+        try:
+            summary["wall_life"] = write_wall_life(wear, subs, bend, out_dir, wall_thickness,
+                                                   allowed_loss, patch_radius, life_mass_scale,
+                                                   calibrated)
+        except PostError as e:
+            # The post stage asks for a life on every run; a run that cannot give one (no wear,
+            # unequal sub-windows) says why instead of failing the stage's other outputs.
+            if not life_optional:
+                raise
+            summary["wall_life"] = {"refused": str(e), "life_s": None, "lower_bound_s": None}
     return summary
 
 

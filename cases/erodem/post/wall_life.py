@@ -59,7 +59,7 @@ def _check(thickness_m, allowed_loss, patch_radius_m, confidence):
         raise PostError(f"wall life: confidence = {confidence!r} must lie in [0.5, 1)")
 
 
-def patches(centroid, radius_m, chunk=2048):
+def patches(centroid, radius_m, chunk=256):
     """For every triangle the indices of the triangles within radius_m of its centroid, as
     (flat index array, start offsets) for np.add.reduceat."""
     c = np.asarray(centroid, dtype=float)
@@ -112,8 +112,9 @@ def wall_life(centroid, area, W_batches, batch_duration_s, thickness_m, *,
                     patch_radius_m=patch_radius_m, mass_scale=mass_scale, confidence=confidence,
                     max_rel_se=max_rel_se, replicates=replicates, batches=B)
     if not np.any(rate > 0):
-        return WallLife(np.inf, np.inf, -1, 0.0, np.nan, 0.0, "", calibrated,
-                        np.full(len(area), np.inf), settings)
+        return WallLife(np.nan, np.nan, -1, 0.0, np.nan, 0.0,
+                        "no wear recorded (every patch's rate is 0): no life to estimate",
+                        calibrated, np.full(len(area), np.inf), settings)
     with np.errstate(divide="ignore"):
         life = np.where(rate > 0, allowed / np.where(rate > 0, rate, 1.0), np.inf)
     hot = int(np.argmin(life))
