@@ -341,7 +341,8 @@ void AtomVecSuperquadric::unpack_reverse(int n, int* list, double* buf) {
 
 // --- borders (ghost atoms) ----------------------------------------------------------------------------
 
-int AtomVecSuperquadric::pack_border(int n, int* list, double* buf, int pbc_flag, int* pbc) {
+int AtomVecSuperquadric::pack_ghosts(int n, int* list, double* buf, int pbc_flag, int* pbc,
+                                     bool with_motion) {
   double shift[3];
   shift_of(pbc_flag, pbc, true, shift);
   int m = 0;
@@ -352,57 +353,42 @@ int AtomVecSuperquadric::pack_border(int n, int* list, double* buf, int pbc_flag
     buf[m++] = int_to_buf(atom->type[j]);
     buf[m++] = int_to_buf(atom->mask[j]);
     m += pack(*atom, kBody, j, &buf[m]);
+    if (with_motion) m += pack(*atom, kMotion, j, &buf[m]);
   }
   for (int iextra = 0; iextra < atom->nextra_border; ++iextra)
     m += modify->fix[atom->extra_border[iextra]]->pack_border(n, list, &buf[m]);
   return m;
+}
+
+void AtomVecSuperquadric::unpack_ghosts(int n, int first, double* buf, bool with_motion) {
+  int m = 0;
+  for (int i = first; i < first + n; ++i) {
+    if (i == nmax) grow(0);
+    for (int k = 0; k < 3; ++k) atom->x[i][k] = buf[m++];
+    atom->tag[i] = static_cast<int>(buf_to_int(buf[m++]));
+    atom->type[i] = static_cast<int>(buf_to_int(buf[m++]));
+    atom->mask[i] = static_cast<int>(buf_to_int(buf[m++]));
+    m += unpack(*atom, kBody, i, &buf[m]);
+    if (with_motion) m += unpack(*atom, kMotion, i, &buf[m]);
+  }
+  for (int iextra = 0; iextra < atom->nextra_border; ++iextra)
+    m += modify->fix[atom->extra_border[iextra]]->unpack_border(n, first, &buf[m]);
+}
+
+int AtomVecSuperquadric::pack_border(int n, int* list, double* buf, int pbc_flag, int* pbc) {
+  return pack_ghosts(n, list, buf, pbc_flag, pbc, false);
 }
 
 int AtomVecSuperquadric::pack_border_vel(int n, int* list, double* buf, int pbc_flag, int* pbc) {
-  double shift[3];
-  shift_of(pbc_flag, pbc, true, shift);
-  int m = 0;
-  for (int ii = 0; ii < n; ++ii) {
-    const int j = list[ii];
-    for (int k = 0; k < 3; ++k) buf[m++] = atom->x[j][k] + shift[k];
-    buf[m++] = int_to_buf(atom->tag[j]);
-    buf[m++] = int_to_buf(atom->type[j]);
-    buf[m++] = int_to_buf(atom->mask[j]);
-    m += pack(*atom, kBody, j, &buf[m]);
-    m += pack(*atom, kMotion, j, &buf[m]);
-  }
-  for (int iextra = 0; iextra < atom->nextra_border; ++iextra)
-    m += modify->fix[atom->extra_border[iextra]]->pack_border(n, list, &buf[m]);
-  return m;
+  return pack_ghosts(n, list, buf, pbc_flag, pbc, true);
 }
 
 void AtomVecSuperquadric::unpack_border(int n, int first, double* buf) {
-  int m = 0;
-  for (int i = first; i < first + n; ++i) {
-    if (i == nmax) grow(0);
-    for (int k = 0; k < 3; ++k) atom->x[i][k] = buf[m++];
-    atom->tag[i] = static_cast<int>(buf_to_int(buf[m++]));
-    atom->type[i] = static_cast<int>(buf_to_int(buf[m++]));
-    atom->mask[i] = static_cast<int>(buf_to_int(buf[m++]));
-    m += unpack(*atom, kBody, i, &buf[m]);
-  }
-  for (int iextra = 0; iextra < atom->nextra_border; ++iextra)
-    m += modify->fix[atom->extra_border[iextra]]->unpack_border(n, first, &buf[m]);
+  unpack_ghosts(n, first, buf, false);
 }
 
 void AtomVecSuperquadric::unpack_border_vel(int n, int first, double* buf) {
-  int m = 0;
-  for (int i = first; i < first + n; ++i) {
-    if (i == nmax) grow(0);
-    for (int k = 0; k < 3; ++k) atom->x[i][k] = buf[m++];
-    atom->tag[i] = static_cast<int>(buf_to_int(buf[m++]));
-    atom->type[i] = static_cast<int>(buf_to_int(buf[m++]));
-    atom->mask[i] = static_cast<int>(buf_to_int(buf[m++]));
-    m += unpack(*atom, kBody, i, &buf[m]);
-    m += unpack(*atom, kMotion, i, &buf[m]);
-  }
-  for (int iextra = 0; iextra < atom->nextra_border; ++iextra)
-    m += modify->fix[atom->extra_border[iextra]]->unpack_border(n, first, &buf[m]);
+  unpack_ghosts(n, first, buf, true);
 }
 
 // --- migration and restart files: everything an owned atom has ---------------------------------------

@@ -70,6 +70,9 @@ public:
 private:
   // The shift of x for a periodic image (pbc as LIGGGHTS' Comm passes it).
   void shift_of(int pbc_flag, const int* pbc, bool border, double shift[3]) const;
+  // Ghost atoms' data; with_motion adds v and omega (the _vel variants).
+  int pack_ghosts(int n, int* list, double* buf, int pbc_flag, int* pbc, bool with_motion);
+  void unpack_ghosts(int n, int first, double* buf, bool with_motion);
 };
 
 } // namespace erodem::plugins

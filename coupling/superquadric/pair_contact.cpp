@@ -38,12 +38,11 @@ Eval evaluate(const Body& A, const Body& B, const Vec3& n) {
 
 // Gradient of phi(u) = f(normalize(n0 + u1 t1 + u2 t2)) at u.
 Eigen::Vector2d grad_u(const Body& A, const Body& B, const Vec3& n0, const Vec3& t1, const Vec3& t2,
-                       const Eigen::Vector2d& u, Eval* out = nullptr) {
+                       const Eigen::Vector2d& u) {
   const Vec3 v = n0 + u[0] * t1 + u[1] * t2;
   const double len = v.norm();
   const Vec3 n = v / len;
   const Eval e = evaluate(A, B, n);
-  if (out) *out = e;
   const Vec3 gt = (e.grad - e.grad.dot(n) * n) / len;
   return {gt.dot(t1), gt.dot(t2)};
 }

@@ -102,7 +102,9 @@ WallContact triangle_contact(const Shape& s, const Pose& pose, const Triangle& t
   const double plane_level = v[0].dot(n);  // < 0: the centre is on the normal's side
   const double depth = plane_level - p.dot(n);
   if (!(depth > 0)) return best;
-  const double reach = 2 * bounding_radius(s);
+  // Any chord of the body is shorter than its bounding box's diagonal: a bracket for the
+  // bisection that costs nothing (bounding_radius scans the surface, far too slow per contact).
+  const double reach = 2 * std::sqrt(s.a * s.a + s.b * s.b + s.c * s.c);
   const Vec3 q = p * (plane_level / p.dot(n));
   if (plane_level < 0 && inside_triangle(v, n, q)) {
     best.kind = ContactKind::Face;

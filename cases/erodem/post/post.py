@@ -20,7 +20,7 @@ import sys
 
 import numpy as np
 
-from erodem_gas.bend import PART_NAMES, BendGeometry
+from erodem_gas.bend import BEND, PART_NAMES, BendGeometry
 
 from . import binning, peaks as peakmod, plotting
 from .errors import InputError, PostError
@@ -230,12 +230,12 @@ def write_wall_life(wear, subs, bend, out_dir, thickness_m, allowed_loss=DEFAULT
     with open(os.path.join(out_dir, "wall_life.json"), "w", encoding="utf-8") as f:
         json.dump(out, f, indent=2)
         f.write("\n")
-    in_bend = np.array([PART_NAMES[int(k)] == "bend" for k in loc.part])
     write_csv(os.path.join(out_dir, "wall_life.csv"),
               ["tri", "cx_m", "cy_m", "cz_m", "bend_angle_deg", "circumferential_angle_deg",
                "patch_life_s"],
               [wear.tri, wear.centroid[:, 0], wear.centroid[:, 1], wear.centroid[:, 2],
-               np.where(in_bend, loc.bend_angle_deg, np.nan), loc.circumferential_angle_deg,
+               np.where(loc.part == BEND, loc.bend_angle_deg, np.nan),
+               loc.circumferential_angle_deg,
                np.where(np.isfinite(res.patch_life_s), res.patch_life_s, np.nan)],
               meta={"kind": out["kind"], "thickness_m": thickness_m, "allowed_loss": allowed_loss,
                     "patch_radius_m": patch_radius_m, "mass_scale": mass_scale,

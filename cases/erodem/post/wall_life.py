@@ -106,8 +106,12 @@ def wall_life(centroid, area, W_batches, batch_duration_s, thickness_m, *,
     B = W.shape[0]
     flat, offsets = patches(centroid, patch_radius_m)
     allowed = allowed_loss * thickness_m
-    total = W.sum(axis=0)
-    rate = patch_rates(total, area, B * batch_duration_s, flat, offsets) * mass_scale
+    # Removed volume of every patch in every batch (B x patches), and the patches' areas: all
+    # that the life, the batch-means s.e. and the bootstrap need.
+    batch_sums = np.add.reduceat(W[:, flat], offsets, axis=1)
+    patch_area = np.add.reduceat(area[flat], offsets)
+    window = B * batch_duration_s
+    rate = batch_sums.sum(axis=0) / (patch_area * window) * mass_scale
     settings = dict(thickness_m=thickness_m, allowed_loss=allowed_loss,
                     patch_radius_m=patch_radius_m, mass_scale=mass_scale, confidence=confidence,
                     max_rel_se=max_rel_se, replicates=replicates, batches=B)
@@ -126,18 +130,17 @@ def wall_life(centroid, area, W_batches, batch_duration_s, thickness_m, *,
     refused = ""
     if B >= 2:
         # Batch-means s.e. of the hot patch's rate.
-        per_batch = np.array([patch_rates(W[b], area, batch_duration_s, flat, offsets)[hot]
-                              for b in range(B)])
+        per_batch = batch_sums[:, hot]
         mean = per_batch.mean()
         rel_se = float(per_batch.std(ddof=1) / np.sqrt(B) / mean) if mean > 0 else np.inf
-        # Bootstrap over batches, the hot spot re-selected in each replicate.
+        # Bootstrap over batches, the hot spot re-selected in each replicate: a replicate's
+        # patch volumes are the batch sums weighted by how often each batch was drawn.
         rng = np.random.default_rng(seed)
-        shortest = np.empty(replicates)
-        for k in range(replicates):
-            pick = rng.integers(0, B, size=B)
-            r = patch_rates(W[pick].sum(axis=0), area, B * batch_duration_s, flat, offsets)
-            r *= mass_scale
-            shortest[k] = allowed / r.max() if r.max() > 0 else np.inf
+        draws = np.stack([np.bincount(rng.integers(0, B, size=B), minlength=B)
+                          for _ in range(replicates)])
+        fastest = (draws @ batch_sums / (patch_area * window)).max(axis=1) * mass_scale
+        with np.errstate(divide="ignore"):
+            shortest = np.where(fastest > 0, allowed / np.where(fastest > 0, fastest, 1.0), np.inf)
         lower = float(np.quantile(shortest, 1 - confidence))
     if not rel_se <= max_rel_se:
         refused = (f"hot-spot rate relative s.e. {rel_se:.3g} above {max_rel_se:g}" if B >= 2
