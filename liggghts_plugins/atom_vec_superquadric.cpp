@@ -29,6 +29,7 @@
 #include "fix.h"
 #include "memory.h"
 #include "modify.h"
+#include "superquadric_pair.h"
 
 namespace erodem::plugins {
 
@@ -161,6 +162,7 @@ AtomVecSuperquadric::AtomVecSuperquadric(LAMMPS_NS::LAMMPS* lmp) : AtomVec(lmp) 
 void AtomVecSuperquadric::init() {
   AtomVec::init();
   if (domain->dimension != 3) error->all(FLERR, "atom_style superquadric: needs dimension 3");
+  check_pair_gran_surface(lmp);  // the stock pair would see bounding spheres
 }
 
 sq::Shape AtomVecSuperquadric::shape_of(int i) const {

@@ -9,6 +9,7 @@
 #include "private_access.h"
 
 #include "fix_mesh_surface.h"
+#include "granular_pair_style.h"
 #include "input.h"
 #include "lammps.h"
 #include "mesh_module.h"
@@ -47,8 +48,16 @@ struct MeshModuleOrder {
   friend type get(MeshModuleOrder);
 };
 
+using PairFactory = LIGGGHTS::Utils::AbstractFactory<LIGGGHTS::PairStyles::IGranularPairStyle>;
+using PairStyleCreator = LIGGGHTS::PairStyles::IGranularPairStyle* (*)(LAMMPS_NS::LAMMPS*,
+                                                                      LAMMPS_NS::PairGran*, int64_t);
+struct PairStyleTable {
+  using type = std::map<std::pair<std::string, int>, PairStyleCreator> PairFactory::*;
+  friend type get(PairStyleTable);
+};
 }  // namespace
 
+template struct Steal<PairStyleTable, &PairFactory::styleTable>;
 template struct Steal<ModifyFixMap, &LAMMPS_NS::Modify::fix_map>;
 template struct Steal<ModifyComputeMap, &LAMMPS_NS::Modify::compute_map>;
 template struct Steal<InputCommandMap, &LAMMPS_NS::Input::command_map>;
@@ -72,6 +81,11 @@ std::map<std::string, LAMMPS_NS::MeshModule*>& mesh_modules(LAMMPS_NS::FixMeshSu
 }
 std::vector<std::string>& mesh_module_order(LAMMPS_NS::FixMeshSurface& mesh) {
   return mesh.*get(MeshModuleOrder{});
+}
+
+std::size_t erase_gran_pair_style(int64_t hash) {
+  auto& table = LIGGGHTS::PairStyles::Factory::instance().*get(PairStyleTable{});
+  return table.erase({"gran", static_cast<int>(hash)});
 }
 
 }  // namespace erodem::plugins::private_access

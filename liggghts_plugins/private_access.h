@@ -6,9 +6,13 @@
 // compiled-in lists (Force::pair_map is public); adding our styles means inserting into those maps
 // after LAMMPS is constructed. LAMMPS::help (private) is reused so `erodem -h` prints exactly what
 // `liggghts -h` prints. FixMeshSurface's module table (private) is where fix wear/siem inserts its
-// per-contact MeshModule (research/liggghts_hooks.md section 1.4 A).
+// per-contact MeshModule (research/liggghts_hooks.md section 1.4 A). The granular pair-style
+// factory's table (private) is where `pair_style gran ... surface superquadric` replaces the
+// library's non-working entries.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -39,5 +43,11 @@ void print_liggghts_help(LAMMPS_NS::LAMMPS& lmp);
 // FixMeshSurface's mesh modules by name, and the order in which they are called per contact.
 std::map<std::string, LAMMPS_NS::MeshModule*>& mesh_modules(LAMMPS_NS::FixMeshSurface& mesh);
 std::vector<std::string>& mesh_module_order(LAMMPS_NS::FixMeshSurface& mesh);
+
+// Removes the entry of `hash` from LIGGGHTS' granular pair-style factory (PairStyles::Factory) and
+// returns how many were removed: the library registers a few `surface superquadric` combinations
+// whose constructor only stops with an error; erodem's own pair takes their place without the
+// factory's "Style collision" warning on every start.
+std::size_t erase_gran_pair_style(int64_t hash);
 
 }  // namespace erodem::plugins::private_access

@@ -10,6 +10,7 @@
 #include "lammps.h"
 #include "modify.h"
 #include "private_access.h"
+#include "superquadric_pair.h"
 #include "surface_model_superquadric.h"
 
 namespace erodem::plugins {
@@ -48,6 +49,7 @@ void insert(LAMMPS_NS::LAMMPS* lmp, Map& map, const StyleEntry& entry, Creator c
 void register_plugin_styles(LAMMPS_NS::LAMMPS* lmp) {
   // Contact-model factories (surface superquadric): before any pair_style / fix wall/gran.
   register_superquadric_contact_models();
+  register_superquadric_pair_styles();
   for (const StyleEntry& entry : plugin_styles()) {
     switch (entry.kind) {
       case StyleKind::Fix:

@@ -57,3 +57,15 @@ foreach(check binding dump top flip mpi restart errors)
   set_tests_properties(plugins_superquadric_${check} PROPERTIES LABELS fast TIMEOUT 180
                        ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
 endforeach()
+
+# pair_style gran ... surface superquadric: the sphere limit against the stock pair, restitution and
+# spin against integrations written in the test, conservation, MPI, restart, bad input
+# (superquadric_pair_checks.py).
+set(ERODEM_SUPERQUADRIC_PAIR_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/superquadric_pair_checks.py)
+foreach(check sphere headon conserve spin mpi restart errors)
+  add_test(NAME plugins_superquadric_pair_${check}
+           COMMAND ${ERODEM_PYTHON} ${ERODEM_SUPERQUADRIC_PAIR_CHECKS} ${check}
+                   --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(plugins_superquadric_pair_${check} PROPERTIES LABELS fast TIMEOUT 300
+                       ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
+endforeach()

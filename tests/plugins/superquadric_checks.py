@@ -21,8 +21,8 @@ with values computed here, independently of erodem's geometry library:
                 omega against an RK4 integration of Euler's equations written here (step dt/4),
                 the flip times (sign changes of omega2) and the whole body-frame history.
   mpi           4 particles of different shapes, moving and spinning across the boundary between 2
-                ranks, and 2 colliding across it under pair gran (bounding spheres; the force on
-                each uses its partner's ghost copy): the same dump (shape, mass, quaternion,
+                ranks, and 2 colliding across it under pair gran ... surface superquadric (the
+                force on each uses its partner's ghost copy): the same dump (shape, mass, quaternion,
                 omega, angmom, x) as on 1 rank.
   restart       run N + write_restart + read_restart + run N = run 2N (shape, orientation, angular
                 momentum carried over), and write_data + read_data gives back shapes and densities.
@@ -311,15 +311,16 @@ def check_flip(args, tmp):
 
 
 # Two more bodies on a head-on course across x = 0.005 (z = 8 mm, clear of the 4 others): with
-# pair gran (contact of the bounding spheres) each rank's force uses the other rank's ghost copy
-# of the partner (radius, mass), so a wrong border exchange changes the rebound.
+# pair gran (surface superquadric: the true shapes) each rank's force uses the other rank's ghost
+# copy of the partner (shape, orientation, mass), so a wrong border exchange changes the rebound.
 COLLIDING = [(0.0040, 0.3, (5e-4, 3e-4, 3e-4), (2, 2), (0, 40, 0), "0 0 1 20"),
              (0.0060, -0.3, (3e-4, 3e-4, 3e-4), (4, 4), (0, 0, -30), "1 0 0 45")]
 PAIR_GRAN = ["fix m1 all property/global youngsModulus peratomtype 5.e6",
              "fix m2 all property/global poissonsRatio peratomtype 0.45",
              "fix m3 all property/global coefficientRestitution peratomtypepair 1 0.8",
              "fix m4 all property/global coefficientFriction peratomtypepair 1 0.5",
-             "pair_style gran model hertz tangential history", "pair_coeff * *"]
+             "pair_style gran model hertz tangential history surface superquadric",
+             "pair_coeff * *"]
 
 
 def moving_script(name, steps, procs=None, read_restart=None, write_restart=None, write_data=None,
