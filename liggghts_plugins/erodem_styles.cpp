@@ -5,9 +5,11 @@
 
 #include "command_reset_time.h"
 #include "command_set.h"
+#include "compute_erotate_superquadric.h"
 #include "fix_cfd_frozen.h"
 #include "fix_wall_gran_facet_merge.h"
 #include "fix_nve_superquadric.h"
+#include "fix_particletemplate_superquadric.h"
 #include "fix_wear_siem.h"
 
 namespace erodem::plugins {
@@ -23,6 +25,12 @@ const std::vector<StyleEntry>& plugin_styles() {
                        "(facet_merge_angle, docs/fix_wall_gran.md)")),
       fix_style<FixNveSuperquadric>("nve/superquadric", "rigid-body integration of atom_style "
                                                         "superquadric (docs/fix_nve_superquadric.md)"),
+      fix_style<FixParticletemplateSuperquadric>(
+          "particletemplate/superquadric", "superquadric particles for particledistribution/"
+                                           "discrete and insert/* (docs/fix_particletemplate_superquadric.md)"),
+      compute_style<ComputeErotateSuperquadric>(
+          "erotate/superquadric", "rotational kinetic energy of superquadrics "
+                                  "(docs/compute_erotate_superquadric.md)"),
       command_override<CommandSet>("set", "stock set plus shape/blockiness/quat for atom_style "
                                           "superquadric (docs/atom_style_superquadric.md)"),
       command_style<CommandResetTime>("reset_time", "set the simulated time of the current step, "

@@ -67,7 +67,8 @@ namespace {
 
 void print_entry(std::FILE* out, const StyleEntry& entry) {
   const std::string style = std::string(kind_name(entry.kind)) + " " + entry.name;
-  std::fprintf(out, "%-32s%s%s\n", style.c_str(), entry.summary,
+  // at least one space between the style and its summary, also for names longer than the column
+  std::fprintf(out, "%-31s %s%s\n", style.c_str(), entry.summary,
                entry.replaces_stock ? " [replaces LIGGGHTS' style]" : "");
   if (entry.keywords != nullptr) {
     print_keyword_table(out, *entry.keywords(), "    ");

@@ -57,3 +57,15 @@ foreach(check binding dump top flip mpi restart errors)
   set_tests_properties(plugins_superquadric_${check} PROPERTIES LABELS fast TIMEOUT 180
                        ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
 endforeach()
+
+# fix particletemplate/superquadric (with particledistribution/discrete, insert/pack, insert/stream)
+# and compute erotate/superquadric: closed forms, KS tests of the orientations, mass flow, MPI,
+# restart, bad input (particletemplate_checks.py).
+set(ERODEM_PARTICLETEMPLATE_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/particletemplate_checks.py)
+foreach(check properties orientation massflow mpi restart erotate errors)
+  add_test(NAME plugins_particletemplate_${check}
+           COMMAND ${ERODEM_PYTHON} ${ERODEM_PARTICLETEMPLATE_CHECKS} ${check}
+                   --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(plugins_particletemplate_${check} PROPERTIES LABELS fast TIMEOUT 180
+                       ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
+endforeach()
