@@ -20,6 +20,10 @@ def _prime_seed(v):
     return v > 10000 and all(v % q for q in range(2, int(v ** 0.5) + 1))
 
 
+SHAPES = ("sphere", "prolate", "oblate", "superquadric")   # particle_shape.py
+DRAG_LAWS = ("difelice", "holzer_sommerfeld")                # fix cfd/frozen `drag`
+
+
 DEM_PARAMS = [
     # particles (paper Table 1)
     ("particles.density", "float", 2650.0, "kg/m^3", "> 0", _pos, "particle (sand) density"),
@@ -31,6 +35,18 @@ DEM_PARAMS = [
      "mean initial velocity along the inlet normal (into the pipe)"),
     ("particles.velocity_fluctuation", "float", 1.6, "m/s", "0 <= f < velocity",
      _nonneg, "half-width of the uniform fluctuation added to each velocity component"),
+    # particle shape at the sphere's volume (particle_shape.py; docs/physics.md)
+    ("particles.shape", "choice", "sphere", "-", ", ".join(SHAPES), lambda v: v in SHAPES,
+     "particle shape, at the volume (mass) of the sphere of particles.diameter; non-spheres are "
+     "superquadric particles (fix particletemplate/superquadric, orientation random)"),
+    ("particles.aspect_ratio", "float", 1.0, "-", "0.1 <= c/a <= 10", lambda v: 0.1 <= v <= 10,
+     "c/a: half-axis along the symmetry axis over the equatorial one (prolate > 1, oblate < 1; "
+     "not used for spheres)"),
+    ("particles.blockiness", "vec2", [2.0, 2.0], "-", "2 <= n1, n2 <= 10",
+     lambda v: all(2.0 <= n <= 10.0 for n in v),
+     "superquadric blockiness n1 (along the symmetry axis), n2 (equatorial); shape superquadric only"),
+    ("particles.drag", "choice", "difelice", "-", ", ".join(DRAG_LAWS), lambda v: v in DRAG_LAWS,
+     "drag law of fix cfd/frozen (holzer_sommerfeld: with the particle's sphericities)"),
     # dem: contact (paper eqs. 6-9, Table 1) and run control
     ("dem.kn", "float", 2100.0, "N/m", "> 0", _pos, "normal contact stiffness k_n"),
     ("dem.kt", "float", 600.0, "N/m", "> 0", _pos, "tangential contact stiffness k_t"),

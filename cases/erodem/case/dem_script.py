@@ -7,9 +7,18 @@ pair's effective mass: m for particle-wall, m/2 for two equal particles. The con
 time step are those of contact.h: t_c = pi / sqrt(k/m - (eta/2m)^2), dt = t_c / steps_per_contact.
 docs/dem_stage.md explains the calibration (a sphere on a facet of the generated wall feels k_n,
 e as given: no wall factor) and the mass balance.
+
+Particle shapes (particles.shape, particle_shape.py): a non-sphere has the sphere's volume and
+mass, so the contact time and time step are the same; it is an atom_style superquadric particle
+inserted by fix particletemplate/superquadric with a random orientation, integrated by fix
+nve/superquadric, with `surface superquadric` in pair_style gran and fix wall/gran
+(LIGGGHTS-PUBLIC's syntax). The skin, the insertion extrusion and the box padding use its
+bounding radius.
 """
 import math
 import re
+
+from . import particle_shape
 
 PARTICLE_TYPE = 1   # atom type of the particles
 WALL_TYPE = 2       # atom type of the wall meshes (material pair 1-2)
@@ -33,8 +42,9 @@ def contact_time(k, m_eff, eta=0.0):
 
 
 def contact_settings(v):
-    """Contact coefficients and time step for the case values v (flat dotted dict)."""
-    m = sphere_mass(v["particles.density"], v["particles.diameter"])
+    """Contact coefficients and time step for the case values v (flat dotted dict), from the
+    particle's own mass (density x the shape's volume)."""
+    m = particle_shape.mass(v)
     kn, e = v["dem.kn"], v["dem.restitution"]
     eta_wall = damping_from_restitution(e, kn, m)          # particle-wall: m_eff = m
     eta_pair = damping_from_restitution(e, kn, 0.5 * m)    # two equal particles: m_eff = m/2
@@ -83,10 +93,10 @@ def insertion_extrusion(v):
     inserts one batch each time the mean velocity has carried the previous one through it
     (every extrude / v0 s). At least 3 diameters and 1e-4 s of flow, and long enough for 2
     particles per batch: batches of less than one particle lose mass (measured: 17 % too
-    little feed at 0.12 particles per batch)."""
-    m = sphere_mass(v["particles.density"], v["particles.diameter"])
+    little feed at 0.12 particles per batch). Diameters are bounding diameters for non-spheres."""
+    m = particle_shape.mass(v)
     period = max(1e-4, 2.0 * m / v["particles.mass_flow"])
-    return max(3.0 * v["particles.diameter"], v["particles.velocity"] * period)
+    return max(3.0 * particle_shape.bounding_diameter(v), v["particles.velocity"] * period)
 
 
 def _g(x):
@@ -159,6 +169,9 @@ def build(v, bend, bounds, resume_step=None):
     c = contact_settings(v)
     dt = c["dt"]
     d = v["particles.diameter"]
+    sphere = particle_shape.is_sphere(v)
+    # LIGGGHTS-PUBLIC's superquadric contact: `surface superquadric` in pair_style gran and wall/gran
+    surface = "" if sphere else " surface superquadric"
     v0, fl = v["particles.velocity"], v["particles.velocity_fluctuation"]
     n_in = [-x for x in bend["inlet_normal"]]             # into the pipe
     n_out = bend["outlet_normal"]                          # out of the pipe
@@ -190,7 +203,7 @@ def build(v, bend, bounds, resume_step=None):
     add("# ---- particle and contact figures (printed at start) ----")
     add(f"variable dt          equal {_g(dt)}   # s, time step = t_c / {v['dem.steps_per_contact']}")
     add(f"variable t_contact   equal {_g(c['contact_time'])}   # s, particle-wall contact time of k_n, e")
-    add(f"variable m_particle  equal {_g(c['mass'])}   # kg, one {d * 1e6:g} um sphere")
+    add(f"variable m_particle  equal {_g(c['mass'])}   # kg, one {particle_shape.describe(v)}")
     add(f"variable t_fill      equal {_g(t_fill)}   # s, feeding before the wear window")
     add(f"variable t_end       equal {_g(t_fill + t_wear)}   # s, end of the run")
     add(f"variable steps_fill  equal {fill_steps}")
@@ -199,7 +212,7 @@ def build(v, bend, bounds, resume_step=None):
         f'{v["dem.steps_per_contact"]}; {total_steps} steps to t = ${{t_end}} s"')
     add("")
     if resume_step is None:
-        add("atom_style granular")
+        add("atom_style granular" if sphere else "atom_style superquadric")
         add("atom_modify map array sort 0 0   # no spatial sort: its bins span the whole box")
         add("boundary f f f")
         add("newton off")
@@ -232,7 +245,7 @@ def build(v, bend, bounds, resume_step=None):
     add(f"fix m3 all property/global gamman peratomtypepair 2 {_g(gp)} {_g(gw)} {_g(gw)} {_g(gw)}")
     add("fix m4 all property/global gammat peratomtypepair 2 0.0 0.0 0.0 0.0   # no tangential dashpot")
     add(f"fix m5 all property/global coefficientFriction peratomtypepair 2 {_g(mu)} {_g(mu)} {_g(mu)} {_g(mu)}")
-    add("pair_style gran model hooke/stiffness tangential history")
+    add(f"pair_style gran model hooke/stiffness tangential history{surface}")
     add("pair_coeff * *")
     add("timestep ${dt}")
     if resume_step is not None:
@@ -245,15 +258,17 @@ def build(v, bend, bounds, resume_step=None):
         add(f"fix wall all mesh/surface/stress file ../geometry/wall.stl type {WALL_TYPE} wear finnie")
     else:
         add(f"fix wall all mesh/surface file ../geometry/wall.stl type {WALL_TYPE}")
-    add("fix walls all wall/gran model hooke/stiffness tangential history mesh n_meshes 1 meshes wall")
+    add(f"fix walls all wall/gran model hooke/stiffness tangential history{surface} "
+        "mesh n_meshes 1 meshes wall")
     add("# ---- contact: END ----")
     add("")
     add("# ---- forces and integration ----")
     add(f"fix grav all gravity {_g(g_mag)} vector {' '.join(_g(x) for x in g_dir)}   # m/s^2, case gravity")
     if v["dem.gas"]:
-        add(f"fix gas all cfd/frozen file ../field.h5 every {v['dem.gas_every']}   "
+        drag = "" if v["particles.drag"] == "difelice" else f" drag {v['particles.drag']}"
+        add(f"fix gas all cfd/frozen file ../field.h5 every {v['dem.gas_every']}{drag}   "
             "# drag, lift, Magnus, buoyancy, torque (eqs. 11-26), held between evaluations")
-    add("fix integr all nve/sphere")
+    add("fix integr all nve/sphere" if sphere else "fix integr all nve/superquadric")
     add("")
     add("# ---- wear on the wall from t_fill on (SIEM, eqs. 27-28) ----")
     add(f"fix wear all wear/siem mesh wall flow_pressure {_g(v['dem.flow_pressure'])} k 4.0 "
@@ -265,15 +280,26 @@ def build(v, bend, bounds, resume_step=None):
     add(f"fix outface all mesh/surface file ../geometry/outlet.stl type {WALL_TYPE}")
     # volume_limit: LIGGGHTS refuses templates under 1e-12 m3 (d < 124 um) as a units guard;
     # the case table already bounds the diameter, so the limit is set below this particle's
-    add(f"fix pts all particletemplate/sphere 32452843 atom_type {PARTICLE_TYPE} "
-        f"density constant {_g(v['particles.density'])} radius constant {_g(0.5 * d)} "
-        f"volume_limit {_g(0.5 * math.pi / 6.0 * d ** 3)}")
+    if sphere:
+        add(f"fix pts all particletemplate/sphere 32452843 atom_type {PARTICLE_TYPE} "
+            f"density constant {_g(v['particles.density'])} radius constant {_g(0.5 * d)} "
+            f"volume_limit {_g(0.5 * math.pi / 6.0 * d ** 3)}")
+    else:
+        a, b, cz = particle_shape.half_axes(v)
+        n1, n2 = particle_shape.blockiness(v)
+        add(f"# {particle_shape.describe(v)}; bounding radius "
+            f"{particle_shape.bounding_radius(v) * 1e6:.4g} um")
+        add(f"fix pts all particletemplate/superquadric 32452843 atom_type {PARTICLE_TYPE} "
+            f"density constant {_g(v['particles.density'])} shape constant {_g(a)} {_g(b)} {_g(cz)} "
+            f"blockiness constant {_g(n1)} {_g(n2)} volume_limit {_g(0.5 * particle_shape.volume(v))}")
     add("fix pdd all particledistribution/discrete 49979687 1 pts 1.0")
-    add(f"# velocity {v0:g} m/s along the inlet normal + uniform fluctuation in [-{fl:g}, {fl:g}] m/s per component")
+    add(f"# velocity {v0:g} m/s along the inlet normal + uniform fluctuation in [-{fl:g}, {fl:g}] m/s per component"
+        + ("" if sphere else "; orientation uniformly random"))
     add(f"fix ins all insert/stream seed {v['dem.seed']} distributiontemplate pdd "
         f"mass {_g(mass_total)} massrate {_g(v['particles.mass_flow'])} &")
     add("    overlapcheck yes all_in yes &")
-    add(f"    vel uniform {' '.join(_g(v0 * x) for x in n_in)} {' '.join(_g(x) for x in fl_vec)} &")
+    add(f"    vel uniform {' '.join(_g(v0 * x) for x in n_in)} {' '.join(_g(x) for x in fl_vec)}"
+        + ("" if sphere else " orientation random") + " &")
     add(f"    insertion_face inface extrude_length {_g(extrude)}")
     add(f"fix out all massflow/mesh mesh outface vec_side {' '.join(_g(x) for x in n_out)} "
         "count once delete_atoms yes")
@@ -314,7 +340,8 @@ def build(v, bend, bounds, resume_step=None):
         if resume_step is None or resume_step < fill_steps:
             add("run ${steps_fill} upto")
         add(f"dump dpart all custom {steps_of(v['dem.particle_dump_interval'], dt)} "
-            "particles_*.txt id x y z vx vy vz radius")
+            "particles_*.txt id x y z vx vy vz radius"
+            + ("" if sphere else " shapex shapey shapez quat1 quat2 quat3 quat4 omegax omegay omegaz"))
     add(f"run {total_steps} upto")
     add("")
     add("# ---- mass balance: inserted = in flight + out through the outlet + lost (counted) ----")

@@ -18,7 +18,7 @@ from erodem_gas.errors import CaseError
 @dataclass(frozen=True)
 class Param:
     key: str            # dotted: section.name
-    kind: str           # float | int | vec3
+    kind: str           # float | int | vec2 | vec3 | choice (a word)
     default: Any
     units: str
     allowed: str        # human-readable range, used in error messages
@@ -114,11 +114,15 @@ def _coerce(param: Param, value: Any) -> Any:
                 value = int(value)
             else:
                 raise bad("not an integer")
-    elif param.kind == "vec3":
-        if not (isinstance(value, list) and len(value) == 3 and
+    elif param.kind in ("vec2", "vec3"):
+        n = int(param.kind[-1])
+        if not (isinstance(value, list) and len(value) == n and
                 all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in value)):
-            raise bad("not a list of 3 numbers")
+            raise bad(f"not a list of {n} numbers")
         value = [float(c) for c in value]
+    elif param.kind == "choice":
+        if not isinstance(value, str):
+            raise bad("not a word")
     if not param.check(value):
         raise bad("out of range")
     return value
@@ -160,8 +164,10 @@ def load_case(path) -> dict:
 
 
 def toml_value(kind: str, value: Any) -> str:
-    if kind == "vec3":
+    if kind in ("vec2", "vec3"):
         return "[" + ", ".join(repr(float(c)) for c in value) + "]"
+    if kind == "choice":
+        return '"' + value + '"'
     return repr(value)
 
 
@@ -173,8 +179,10 @@ def parse_set(assignment: str):
     if key not in PARAM_BY_KEY:
         raise CaseError(f"--set: unknown parameter '{key}'; known: {', '.join(known_keys())}")
     param = PARAM_BY_KEY[key]
-    if param.kind == "vec3" and not text.startswith("["):
+    if param.kind in ("vec2", "vec3") and not text.startswith("["):
         text = f"[{text}]"
+    if param.kind == "choice" and not text.startswith(('"', "'")):
+        text = f'"{text}"'   # --set particles.shape=prolate
     try:
         value = tomllib.loads(f"v = {text}")["v"]
     except tomllib.TOMLDecodeError:

@@ -24,7 +24,7 @@ from erodem_gas.bend import read_bend_json
 from erodem_gas.foam_run import run_tool
 from erodem_gas.stage_export import bin_dir
 
-from . import dem_script
+from . import dem_script, particle_shape
 from .params import CaseError
 
 RESTART_DIR = "restart"
@@ -49,9 +49,24 @@ def check_values(v):
     for key in ("dem.output_interval", "dem.restart_interval", "dem.thermo_interval"):
         if v[key] < dt:
             raise CaseError(f"{key} = {v[key]!r}: shorter than the time step {dt:.4g} s")
-    if v["dem.skin"] < v["particles.diameter"]:
-        raise CaseError(f"dem.skin = {v['dem.skin']!r}: must be at least particles.diameter "
-                        f"= {v['particles.diameter']!r} m")
+    shape_problem = particle_shape.check(v)
+    if shape_problem:
+        raise CaseError(shape_problem)
+    if particle_shape.is_sphere(v):
+        if v["dem.skin"] < v["particles.diameter"]:
+            raise CaseError(f"dem.skin = {v['dem.skin']!r}: must be at least particles.diameter "
+                            f"= {v['particles.diameter']!r} m")
+    else:
+        # the neighbour lists see the bounding sphere: the skin is measured against its diameter
+        bd = particle_shape.bounding_diameter(v)
+        if v["dem.skin"] < bd:
+            raise CaseError(f"dem.skin = {v['dem.skin']!r}: must be at least the bounding diameter "
+                            f"{bd!r} m of the particle (particles.shape = {v['particles.shape']}, "
+                            f"aspect_ratio {v['particles.aspect_ratio']!r})")
+        if bd >= 0.25 * D:
+            raise CaseError(f"particles.aspect_ratio = {v['particles.aspect_ratio']!r}: the "
+                            f"particle's bounding diameter {bd!r} m must be below "
+                            f"geometry.diameter / 4 = {0.25 * D!r} m")
 
 
 _THERMO = re.compile(r"^\s*(\d+)\s+(\S+)\s+(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$")

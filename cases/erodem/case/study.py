@@ -26,6 +26,7 @@ import os
 
 from erodem.post.study_json import manifest_text, stamped  # noqa: F401  (manifest_text: Snakefile)
 
+from . import particle_shape
 from .params import CaseError, PARAMS, tomllib, validate
 from .stage_table import GAS_SECTIONS
 
@@ -133,13 +134,18 @@ def expand(path, profile):
             # at least `transits` times the pipe length over the gas velocity
             values["dem.fill_time"] = max(values["dem.fill_time"],
                                           transits * pipe_length(values) / values["gas.velocity"])
-        m_p = values["particles.density"] * math.pi / 6.0 * values["particles.diameter"] ** 3
+        m_p = particle_shape.mass(values)   # every shape has the mass of its sphere
         mass_flow = nominal if not rate or rate <= 0 else min(nominal, float(rate) * m_p)
         values["particles.mass_flow"] = mass_flow
         if name is None:
             name = "_".join(tag(k, values[k]) for k in ("particles.diameter", "gas.velocity"))
             if values["geometry.r_over_d"] != base_values["geometry.r_over_d"]:
                 name = tag("geometry.r_over_d", values["geometry.r_over_d"]) + "_" + name
+            # shape and drag law, where not the default (a sphere with Di Felice drag)
+            if values["particles.shape"] != "sphere":
+                name += "_" + values["particles.shape"]
+            if values["particles.drag"] != "difelice":
+                name += "_" + values["particles.drag"]
         for other in order:   # the same values under another name: one run
             if runs[other]["values"] == values:
                 return other
