@@ -50,7 +50,8 @@ public:
 private:
   struct Parsed;  // the user's keywords and the argument list the base class gets
   FixParticletemplateSuperquadric(LAMMPS_NS::LAMMPS* lmp, Parsed&& parsed);
-  // Fills one particle to insert with this template's particle (position and motion zero).
+  // Fills one particle to insert with this template's particle (position and motion zero);
+  // distorder_of_p < 0 keeps the particle's distribution order as it is.
   void fill(LAMMPS_NS::ParticleToInsert* p, int groupbit_of_p, int distorder_of_p) const;
 
   ParticletemplateSuperquadricOptions options_;
