@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libliggghts-dev liggghts          # LIGGGHTS 3.8 library, headers and executable
+  liggghts-doc                      # LIGGGHTS examples the tests run unchanged (superquadric tutorial)
   openfoam                          # OpenFOAM v1912 binaries (blockMesh, simpleFoam, ...)
   libeigen3-dev                     # linear algebra in coupling/
   libhdf5-dev                       # serial HDF5 with the C++ API (field.h5)

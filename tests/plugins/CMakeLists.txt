@@ -62,12 +62,15 @@ endforeach()
 # spin against integrations written in the test, conservation, MPI, restart, bad input
 # (superquadric_pair_checks.py).
 set(ERODEM_SUPERQUADRIC_PAIR_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/superquadric_pair_checks.py)
-foreach(check sphere headon conserve spin mpi restart errors)
+# `tutorial` runs LIGGGHTS' own in.particle_particle from the liggghts-doc package (exit 77 =
+# skipped when the package is missing, a failure in CI: tests/support/require.py).
+foreach(check sphere headon conserve spin mpi restart errors tutorial)
   add_test(NAME plugins_superquadric_pair_${check}
            COMMAND ${ERODEM_PYTHON} ${ERODEM_SUPERQUADRIC_PAIR_CHECKS} ${check}
-                   --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE})
+                   --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE}
+                   --support ${ERODEM_TEST_SUPPORT})
   set_tests_properties(plugins_superquadric_pair_${check} PROPERTIES LABELS fast TIMEOUT 300
-                       ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
+                       SKIP_RETURN_CODE 77 ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
 endforeach()
 
 # fix particletemplate/superquadric (with particledistribution/discrete, insert/pack, insert/stream)

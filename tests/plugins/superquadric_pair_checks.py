@@ -29,6 +29,9 @@ with values computed here, independently of erodem's geometry library:
             so damping differs across any restart, the stock sphere pair's too).
   errors    bad input refused with a message naming it: `surface superquadric` on atom_style
             sphere, atom_style superquadric without it, a model combination not offered.
+  tutorial  LIGGGHTS' own Tutorials_public/superquadric/in.particle_particle (liggghts-doc), run
+            unchanged: the aligned head-on case rebounds at the restitution it sets (against the
+            RK4 of the hertz law), the tilted blocky case conserves momentum and gains no energy.
 """
 import argparse
 import math
@@ -128,8 +131,8 @@ def worst_relative(frames_a, frames_b, columns, scales):
 
 # --- LIGGGHTS' hertz law, written out (normal_model_hertz.h; Di Renzo & Di Maio 2004) ----------------
 
-def hertz_constants(r1, r2, m1, m2, e):
-    y_eff = 1.0 / (2 * (1 - NU * NU) / Y)
+def hertz_constants(r1, r2, m1, m2, e, young=Y, poisson=NU):
+    y_eff = 1.0 / (2 * (1 - poisson * poisson) / young)
     r_eff = r1 * r2 / (r1 + r2)
     m_eff = m1 * m2 / (m1 + m2)
     beta = math.log(e) / math.sqrt(math.log(e) ** 2 + math.pi ** 2)
@@ -144,9 +147,9 @@ def hertz_force(delta, ddelta, y_eff, r_eff, m_eff, beta):
     return kn * delta + gn * ddelta
 
 
-def hertz_restitution(r1, r2, m1, m2, e, v_in, dt):
+def hertz_restitution(r1, r2, m1, m2, e, v_in, dt, young=Y, poisson=NU):
     """Rebound ratio of a head-on impact at relative speed v_in: RK4 of m* d'' = -F(d, d')."""
-    consts = hertz_constants(r1, r2, m1, m2, e)
+    consts = hertz_constants(r1, r2, m1, m2, e, young, poisson)
     m_eff = consts[2]
 
     def rhs(s):
@@ -492,7 +495,131 @@ def check_errors(args, tmp):
     print("OK errors: %d bad inputs refused by name" % len(cases))
 
 
-CHECKS = {"sphere": check_sphere, "headon": check_headon, "conserve": check_conserve,
+# --- LIGGGHTS' own superquadric tutorial, unchanged ----------------------------------------------------
+
+TUTORIAL = ("/usr/share/doc/liggghts/examples/LIGGGHTS/Tutorials_public/superquadric/"
+            "in.particle_particle")
+
+
+def read_vtk(path):
+    """A legacy ASCII POLYDATA file of `dump custom/vtk`: {field: array (atoms, ncomp)} by id,
+    the points as 'x'."""
+    words = open(path).read().split()
+    out, k = {}, words.index("POINTS")
+    n = int(words[k + 1])
+    out["x"] = np.array(words[k + 3:k + 3 + 3 * n], float).reshape(n, 3)
+    k = words.index("FieldData") + 2
+    while k < len(words) and words[k] not in ("TENSOR", "VECTORS", "SCALARS"):
+        name, ncomp, ntup = words[k], int(words[k + 1]), int(words[k + 2])
+        out[name] = np.array(words[k + 4:k + 4 + ncomp * ntup], float).reshape(ntup, ncomp)
+        k += 4 + ncomp * ntup
+    order = np.argsort(out["id"][:, 0])
+    return {key: val[order] for key, val in out.items()}
+
+
+def thermo_rows(log):
+    """(step, rke, kin_e) of the tutorial's thermo output (columns step atoms c_rke c_kin_e ...)."""
+    rows, inside = [], False
+    for line in open(log, errors="replace"):
+        w = line.split()
+        if w[:2] == ["Step", "Atoms"]:
+            inside = True
+        elif inside and len(w) == 7 and w[0].isdigit():
+            rows.append((int(w[0]), float(w[2]), float(w[3])))
+        else:
+            inside = False
+    return rows
+
+
+def run_tutorial(args, tmp, b1, b2, angle):
+    import re
+    import shutil
+    work = os.path.join(tmp, "tut_%g_%g_%g" % (b1, b2, angle))
+    os.makedirs(work)
+    shutil.copy(TUTORIAL, work)
+    cmd = [args.erodem, "-in", "in.particle_particle", "-var", "blockiness1", str(b1), "-var",
+           "blockiness2", str(b2), "-var", "angle", str(angle), "-log", "log.tut", "-screen", "none"]
+    import subprocess
+    from liggghts_log import MPI_ENV
+    proc = subprocess.run(cmd, cwd=work, env=dict(os.environ, **MPI_ENV), capture_output=True,
+                          text=True, timeout=600)
+    log = os.path.join(work, "log.tut")
+    if proc.returncode != 0:
+        sys.exit("FAIL tutorial: erodem -in in.particle_particle (blockiness %g %g, angle %g) exited "
+                 "%d\n%s" % (b1, b2, angle, proc.returncode,
+                             (open(log).read() if os.path.exists(log) else "")[-2000:] + proc.stderr))
+    dumps = {}
+    for name in os.listdir(os.path.join(work, "post")):
+        m = re.fullmatch(r"dump(\d+)\.superq\.vtk", name)
+        if m:
+            dumps[int(m.group(1))] = read_vtk(os.path.join(work, "post", name))
+    return dumps, thermo_rows(log)
+
+
+def check_tutorial(args, tmp):
+    """LIGGGHTS' examples/LIGGGHTS/Tutorials_public/superquadric/in.particle_particle from the
+    liggghts-doc package, run unchanged: two 2 x 2 x 4 mm bodies (hertz, tangential history,
+    rolling_friction epsd2, surface superquadric, primitive walls), approaching at +-0.1 m/s along
+    their long axis; the pair collides once near t = 0.36 s and no wall is reached within the run.
+    Aligned ellipsoids (blockiness 2 2, angle 0): the rebound ratio is the restitution set for
+    the pair (0.5) as the RK4 of the hertz law gives it, to 2e-3 (the script's dt = 1e-5 s is about
+    1/60 of the contact; measured 1.1e-3), and no spin. Tilted blocky bodies (4 4, 10 degrees): total
+    momentum and angular momentum about the origin conserved, kinetic energy (c_kin_e + c_rke of
+    the script's thermo) never above its start, and spin made by the off-axis contact."""
+    import unittest
+    sys.path.insert(0, args.support)
+    from require import require
+    try:
+        require(os.path.exists(TUTORIAL), "%s missing: apt-get install liggghts-doc "
+                                          "(scripts/install-deps.sh)" % TUTORIAL)
+    except unittest.SkipTest as skip:
+        print("SKIP tutorial: %s" % skip)
+        sys.exit(77)
+    young, poisson, e_pp, rho = 1e7, 0.3, 0.5, 2500.0   # the script's values (Yp, 0.3, cf_pp)
+    a, c, v0 = 0.002, 0.004, 0.1
+    dumps, thermo = run_tutorial(args, tmp, 2, 2, 0)
+    last = dumps[max(dumps)]
+    ratio = (last["v"][1, 2] - last["v"][0, 2]) / (2 * v0)   # approach: -2 v0
+    m = rho * sq_volume(a, a, c, 2, 2)
+    r_eq = (a * a * c) ** (1.0 / 3.0)
+    ref = hertz_restitution(r_eq, r_eq, m, m, e_pp, 2 * v0, 1e-8, young, poisson)
+    rke_max = max(r[1] for r in thermo)
+    if abs(ratio / ref - 1) > 2e-3 or rke_max > 1e-20 or abs(last["mass"][0, 0] / m - 1) > 1e-11:
+        sys.exit("FAIL tutorial aligned: rebound ratio %.6f vs RK4 of the hertz law %.6f (e set %g); "
+                 "rotational energy up to %.2e J; mass %r vs %r" % (ratio, ref, e_pp, rke_max,
+                                                                   last["mass"][0, 0], m))
+    report = ["aligned: rebound %.5f vs hertz RK4 %.5f (rel %.1e), no spin" % (
+        ratio, ref, abs(ratio / ref - 1))]
+
+    dumps, thermo = run_tutorial(args, tmp, 4, 4, 10)
+    steps = sorted(dumps)
+    first = dumps[steps[0]]
+    masses = first["mass"][:, 0]
+    p0 = (masses[:, None] * first["v"]).sum(axis=0)
+    l0 = sum(masses[k] * np.cross(first["x"][k], first["v"][k]) + first["angmom"][k]
+             for k in range(2))
+    p_scale, l_scale = masses.sum() * v0, masses.sum() * v0 * 0.05
+    dp = max(float(np.max(np.abs((dumps[s]["mass"][:, 0][:, None] * dumps[s]["v"]).sum(axis=0)
+                                 - p0))) for s in steps) / p_scale
+    dl = max(float(np.max(np.abs(sum(dumps[s]["mass"][k, 0] * np.cross(dumps[s]["x"][k],
+                                                                       dumps[s]["v"][k])
+                                     + dumps[s]["angmom"][k] for k in range(2)) - l0)))
+             for s in steps) / l_scale
+    energy = [r[1] + r[2] for r in thermo]
+    gain = max(energy) / energy[0] - 1
+    spin = thermo[-1][1]
+    lowest = min(float(np.min(dumps[s]["x"][:, 2])) for s in steps)
+    if dp > 1e-12 or dl > 1e-10 or gain > 1e-9 or not spin > 0 or not lowest > c:
+        sys.exit("FAIL tutorial tilted: momentum drift %.1e, angular momentum drift %.1e (scaled), "
+                 "energy max/start - 1 = %.1e, final rotational energy %.2e J, lowest z %.4f m"
+                 % (dp, dl, gain, spin, lowest))
+    report.append("tilted blocky: momentum %.0e, angular momentum %.0e, energy max/start-1 %.0e, "
+                  "end/start %.3f, rotational energy %.2e J" % (dp, dl, gain, energy[-1] / energy[0],
+                                                                spin))
+    print("OK tutorial (in.particle_particle unchanged): " + "; ".join(report))
+
+
+CHECKS = {"tutorial": check_tutorial, "sphere": check_sphere, "headon": check_headon, "conserve": check_conserve,
           "spin": check_spin, "mpi": check_mpi, "restart": check_restart, "errors": check_errors}
 
 
@@ -503,6 +630,9 @@ def main():
     parser.add_argument("--erodem", required=True)
     parser.add_argument("--liggghts", help="unused; accepted like the other check scripts")
     parser.add_argument("--mpirun", default="mpirun")
+    parser.add_argument("--support", default=os.path.join(os.path.dirname(__file__), "..",
+                                                          "support"),
+                        help="tests/support (require.py)")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         CHECKS[args.check](args, tmp)
