@@ -8,13 +8,22 @@
 #include <cstring>
 #include <string>
 
+#include <mpi.h>
+
 #include "atom.h"
 #include "comm.h"
+#include "contact_models.h"
 #include "error.h"
 #include "fix_contact_history_mesh.h"
 #include "fix_mesh_surface.h"
 #include "fix_neighlist_mesh.h"
+#include "fix_property_atom.h"
+#include "force.h"
 #include "neighbor.h"
+#include "primitive_wall.h"
+#include "superquadric/triangle_contact.h"
+#include "superquadric_gran_styles.h"
+#include "superquadric_wall.h"
 #include "tri_mesh.h"
 
 namespace erodem::plugins {
@@ -38,10 +47,71 @@ Vec3 unit_or_zero(const double* v) {
   return {v[0] / len, v[1] / len, v[2] / len};
 }
 
+// Overlap above which a superquadric contact is warned about, as a fraction of the smallest
+// half-axis: beyond it the contact point is deep inside the body and the force law's sphere
+// picture no longer describes the contact (docs/fix_wall_gran.md).
+constexpr double kOverlapWarnFraction = 0.5;
+
+constexpr const char* kPrimitiveNames[] = {"xplane", "yplane", "zplane",
+                                           "xcylinder", "ycylinder", "zcylinder"};
+
+superquadric::Shape shape_of(const LAMMPS_NS::Atom* atom, int i) {
+  return {atom->shape[i][0], atom->shape[i][1], atom->shape[i][2], atom->blockiness[i][0],
+          atom->blockiness[i][1]};
+}
+
+superquadric::Pose pose_of(const LAMMPS_NS::Atom* atom, const double* x, int i) {
+  const double* q = atom->quaternion[i]; // (w, x, y, z), body -> world
+  return {superquadric::Vec3(x[0], x[1], x[2]),
+          superquadric::Quat(q[0], q[1], q[2], q[3]).normalized()};
+}
+
+// Barycentric coordinates of p's projection onto the triangle (a, b, c) (for the wall velocity).
+void barycentric(const superquadric::Vec3& a, const superquadric::Vec3& b,
+                 const superquadric::Vec3& c, const superquadric::Vec3& p, double* bary) {
+  const superquadric::Vec3 e0 = b - a, e1 = c - a, d = p - a;
+  const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1);
+  const double d20 = d.dot(e0), d21 = d.dot(e1);
+  const double den = d00 * d11 - d01 * d01;
+  const double v = den > 0.0 ? (d11 * d20 - d01 * d21) / den : 0.0;
+  const double w = den > 0.0 ? (d00 * d21 - d01 * d20) / den : 0.0;
+  bary[0] = 1.0 - v - w;
+  bary[1] = v;
+  bary[2] = w;
+}
+
 } // namespace
 
-FixWallGranFacetMerge::StrippedArgs FixWallGranFacetMerge::strip_merge_keyword(int narg,
-                                                                               char** arg) {
+void FixWallGranFacetMerge::refuse_unsupported_superquadric_models(LAMMPS_NS::LAMMPS* lmp,
+                                                                   int narg, char** arg) {
+  // The model keywords, in LIGGGHTS' fixed order, start at `model`.
+  int at = -1;
+  bool superquadric = false;
+  for (int i = 3; i < narg; ++i) {
+    if (at < 0 && std::strcmp(arg[i], "model") == 0) at = i;
+    if (std::strcmp(arg[i], "surface") == 0 && i + 1 < narg &&
+        std::strcmp(arg[i + 1], "superquadric") == 0)
+      superquadric = true;
+  }
+  if (at < 0 || !superquadric) return;
+  int n = narg - at;
+  char** p = arg + at;
+  const int64_t hash =
+      LIGGGHTS::ContactModels::Factory::select(n, p, lmp->force->custom_contact_models);
+  if (hash < 0) return; // an unknown model name: LIGGGHTS' own parser reports it
+  const char* part = unsupported_superquadric_part(hash);
+  if (part == nullptr) return;
+  std::string given = "off";
+  for (int i = at; i + 1 < narg; ++i)
+    if (std::strcmp(arg[i], part) == 0) given = arg[i + 1];
+  const std::string msg = std::string("fix wall/gran: surface superquadric does not support ") +
+                          part + " " + given + "; allowed: " + kSuperquadricModelsAllowed;
+  lmp->error->all(FLERR, msg.c_str());
+}
+
+FixWallGranFacetMerge::StrippedArgs FixWallGranFacetMerge::strip_merge_keyword(
+    LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
+  refuse_unsupported_superquadric_models(lmp, narg, arg);
   StrippedArgs out;
   for (int i = 0; i < narg; ++i) {
     if (i >= 3 && std::strcmp(arg[i], kKeyword) == 0) {
@@ -62,7 +132,7 @@ FixWallGranFacetMerge::StrippedArgs FixWallGranFacetMerge::strip_merge_keyword(i
 }
 
 FixWallGranFacetMerge::FixWallGranFacetMerge(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
-    : FixWallGranFacetMerge(lmp, strip_merge_keyword(narg, arg)) {}
+    : FixWallGranFacetMerge(lmp, strip_merge_keyword(lmp, narg, arg)) {}
 
 FixWallGranFacetMerge::FixWallGranFacetMerge(LAMMPS_NS::LAMMPS* lmp, StrippedArgs&& args)
     : FixWallGran(lmp, static_cast<int>(args.argv.size()), args.argv.data()),
@@ -89,6 +159,32 @@ FixWallGranFacetMerge::FixWallGranFacetMerge(LAMMPS_NS::LAMMPS* lmp, StrippedArg
   }
   // cos > 1 matches no pair of normals: every candidate is resolved (and the stock loop runs).
   cos_merge_ = merge_angle_ > 0.0 ? contact::merge_cosine(merge_angle_) : 2.0;
+
+  // Superquadrics: only through surface superquadric's adapter (the stock sphere adapter would
+  // treat them as their bounding spheres); `surface superquadric` on spheres is refused by the
+  // surface model itself (surface_model_superquadric.cpp).
+  superquadric_wall_ = dynamic_cast<ISuperquadricWall*>(impl);
+  superquadric_ = atom->superquadric_flag != 0;
+  if (superquadric_ && superquadric_wall_ == nullptr)
+    error->all(FLERR, "fix wall/gran: atom_style superquadric needs `surface superquadric` after "
+                      "the contact model (e.g. model hertz tangential history surface "
+                      "superquadric); without it the particles would be their bounding spheres");
+  if (superquadric_ && !is_mesh_wall()) {
+    const char* kind = nullptr;
+    for (int i = 3; i < static_cast<int>(args.argv.size()) && kind == nullptr; ++i)
+      for (int k = 0; k < 6; ++k)
+        if (std::strcmp(args.argv[i], kPrimitiveNames[k]) == 0) {
+          kind = kPrimitiveNames[k];
+          plane_dim_ = k < 3 ? k : -1;
+        }
+    if (plane_dim_ < 0) {
+      const std::string msg = std::string("fix wall/gran: primitive wall ") +
+                              (kind ? kind : "?") +
+                              " does not support superquadric particles; allowed: xplane, "
+                              "yplane, zplane (or a mesh wall)";
+      error->all(FLERR, msg.c_str());
+    }
+  }
 }
 
 void FixWallGranFacetMerge::init() {
@@ -116,8 +212,115 @@ void FixWallGranFacetMerge::init() {
   if (logfile) std::fputs(line, logfile);
 }
 
+void FixWallGranFacetMerge::setup(int vflag) {
+  // The overlap statistics are per run.
+  largest_overlap_ratio_ = 0.0;
+  largest_overlap_tag_ = 0;
+  overlap_warned_ = false;
+  FixWallGran::setup(vflag);
+}
+
+void FixWallGranFacetMerge::post_run() {
+  FixWallGran::post_run();
+  if (!superquadric_) return;
+  struct {
+    double ratio;
+    int tag;
+  } mine{largest_overlap_ratio_, largest_overlap_tag_}, all{0.0, 0};
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  if (comm->me != 0) return;
+  char line[320];
+  if (all.ratio > 0.0)
+    std::snprintf(line, sizeof line,
+                  "fix wall/gran (erodem): largest superquadric wall overlap of the run: %.4g of "
+                  "the smallest half-axis (particle %d)\n",
+                  all.ratio, all.tag);
+  else
+    std::snprintf(line, sizeof line,
+                  "fix wall/gran (erodem): no superquadric wall contact in this run\n");
+  if (screen) std::fputs(line, screen);
+  if (logfile) std::fputs(line, logfile);
+}
+
+void FixWallGranFacetMerge::note_overlap(int ip, double overlap) {
+  const double* a = atom->shape[ip];
+  const double smallest = std::min(a[0], std::min(a[1], a[2]));
+  const double ratio = overlap / smallest;
+  if (ratio > largest_overlap_ratio_) {
+    largest_overlap_ratio_ = ratio;
+    largest_overlap_tag_ = atom->tag[ip];
+  }
+  if (ratio <= kOverlapWarnFraction || overlap_warned_) return;
+  overlap_warned_ = true;
+  char msg[400];
+  std::snprintf(msg, sizeof msg,
+                "fix wall/gran: superquadric particle %d overlaps the wall by %g m = %.3g of its "
+                "smallest half-axis %g m (more than %g: k_n soft or the time step large for this "
+                "shape; warned once per run and rank)",
+                atom->tag[ip], overlap, ratio, smallest, kOverlapWarnFraction);
+  if (screen != nullptr) {
+    error->warning(FLERR, msg);
+  } else {
+    std::fprintf(stderr, "WARNING: %s\n", msg); // ranks > 0 have no screen
+  }
+}
+
+void FixWallGranFacetMerge::post_force_primitive(int vflag) {
+  if (!superquadric_) {
+    FixWallGran::post_force_primitive(vflag);
+    return;
+  }
+  post_force_superquadric_plane();
+}
+
+void FixWallGranFacetMerge::post_force_superquadric_plane() {
+  // xplane/yplane/zplane at coordinate p along axis plane_dim_: the body's deepest point below it
+  // is its support point along the inward normal -n (n: wall -> particle).
+  double** c_history = dnum() > 0 ? fix_history_primitive_->array_atom : nullptr;
+  double v_wall[3] = {0.0, 0.0, 0.0};
+  if (shear_) v_wall[shearDim_] = vshear_;
+  int* list = nullptr;
+  const int n_neigh = primitiveWall_->getNeighbors(list);
+  const int d = plane_dim_;
+  for (int k = 0; k < n_neigh; ++k) {
+    const int ip = list[k];
+    if (!(atom->mask[ip] & groupbit)) continue;
+    double delta[3] = {0.0, 0.0, 0.0};
+    primitiveWall_->resolveContact(x_[ip], 0.0, delta);
+    const double plane = x_[ip][d] + delta[d];
+    const double side = x_[ip][d] > plane ? 1.0 : -1.0;
+    superquadric::Vec3 n = superquadric::Vec3::Zero();
+    n[d] = side;
+    const superquadric::Shape shape = shape_of(atom, ip);
+    const superquadric::Pose pose = pose_of(atom, x_[ip], ip);
+    const superquadric::Vec3 deepest =
+        pose.x + pose.q * superquadric::support_point(shape, pose.q.conjugate() * (-n));
+    const double overlap = side * (plane - deepest[d]);
+    if (!(overlap > 0.0)) {
+      if (c_history) std::fill(c_history[ip], c_history[ip] + dnum(), 0.0);
+      continue;
+    }
+    SuperquadricWallContact contact;
+    for (int j = 0; j < 3; ++j) {
+      contact.n[j] = n[j];
+      contact.r_c[j] = deepest[j] + 0.5 * overlap * n[j] - x_[ip][j];
+    }
+    contact.overlap = overlap;
+    LIGGGHTS::ContactModels::SurfacesIntersectData& s = sidata_;
+    s.is_wall = true;
+    s.i = ip;
+    s.mesh = nullptr;
+    s.fix_mesh = nullptr;
+    s.contact_history = c_history ? c_history[ip] : nullptr;
+    current_normal_ = contact.n;
+    superquadric_wall_->compute_superquadric_force(this, s, contact, v_wall, nullptr, 0, nullptr, 0);
+    current_normal_ = nullptr;
+    note_overlap(ip, overlap);
+  }
+}
+
 void FixWallGranFacetMerge::post_force_mesh(int vflag) {
-  if (cos_merge_ > 1.0) {
+  if (cos_merge_ > 1.0 && !superquadric_) {
     FixWallGran::post_force_mesh(vflag);
     return;
   }
@@ -136,7 +339,10 @@ void FixWallGranFacetMerge::post_force_mesh(int vflag) {
     fix_store_multicontact_data_ = nullptr;
     atom_type_wall_ = fix_mesh->atomTypeWall();
 
-    collect_candidates(iMesh);
+    if (superquadric_)
+      collect_superquadric_candidates(iMesh);
+    else
+      collect_candidates(iMesh);
     // Per particle, in a rank-independent order of its contacts (merge_facet_contacts sorts).
     std::stable_sort(candidates_.begin(), candidates_.end(),
                      [](const Candidate& a, const Candidate& b) { return a.particle < b.particle; });
@@ -171,8 +377,57 @@ void FixWallGranFacetMerge::collect_candidates(int iMesh) {
       c.deltan = mesh->resolveTriSphereContactBary(iPart, iTri, radi, x_[iPart], c.delta, c.bary,
                                                    c.barysign, true);
       if (c.deltan > cutneighmax_) continue;
-      if (c.deltan <= 0.0 || (radius && c.deltan < close_factor * radius[iPart]))
+      if (c.deltan <= 0.0 || (radius && c.deltan < close_factor * radius[iPart])) {
+        const double minus_d[3] = {-c.delta[0], -c.delta[1], -c.delta[2]};
+        const Vec3 n = unit_or_zero(minus_d); // centre -> wall: the normal is its opposite
+        for (int d = 0; d < 3; ++d) c.normal[d] = n[d];
         candidates_.push_back(c);
+      }
+    }
+  }
+}
+
+void FixWallGranFacetMerge::collect_superquadric_candidates(int iMesh) {
+  // The mesh neighbour list holds the particles whose bounding sphere (atom radius) is near a
+  // triangle; a bounding sphere that does not reach the triangle cannot touch it, which spares
+  // the superquadric geometry most candidates.
+  TriMesh* mesh = FixMesh_list_[iMesh]->triMesh();
+  LAMMPS_NS::FixNeighlistMesh* neighbours = FixMesh_list_[iMesh]->meshNeighlist();
+  const int nlocal = atom->nlocal;
+  const int n_tri = mesh->sizeLocal() + mesh->sizeGhost();
+  candidates_.clear();
+  for (int iTri = 0; iTri < n_tri; ++iTri) {
+    for (int iPart : neighbours->get_contact_list(iTri)) {
+      if (iPart >= nlocal) continue;
+      Candidate c;
+      c.particle = iPart;
+      c.triangle = iTri;
+      const double bound = mesh->resolveTriSphereContactBary(
+          iPart, iTri, atom->radius[iPart], x_[iPart], c.delta, c.bary, c.barysign, false);
+      if (bound > 0.0) continue;
+      superquadric::Triangle tri;
+      double node[3], sn[3];
+      for (int k = 0; k < 3; ++k) {
+        mesh->node(iTri, k, node);
+        tri.v[k] = superquadric::Vec3(node[0], node[1], node[2]);
+        tri.edge_active[k] = mesh->edgeActive(iTri, k);
+        tri.corner_active[k] = mesh->cornerActive(iTri, k);
+      }
+      mesh->surfaceNorm(iTri, sn);
+      const superquadric::Vec3 normal(sn[0], sn[1], sn[2]);
+      const superquadric::Vec3 x(x_[iPart][0], x_[iPart][1], x_[iPart][2]);
+      tri.n = (x - tri.v[0]).dot(normal) >= 0.0 ? normal : superquadric::Vec3(-normal);
+      const superquadric::WallContact wc =
+          superquadric::triangle_contact(shape_of(atom, iPart), pose_of(atom, x_[iPart], iPart), tri);
+      if (wc.kind == superquadric::ContactKind::None || !(wc.overlap > 0.0)) continue;
+      c.deltan = -wc.overlap;
+      c.barysign = wc.kind == superquadric::ContactKind::Face ? kFaceContact : 0;
+      for (int d = 0; d < 3; ++d) {
+        c.normal[d] = wc.normal[d];
+        c.r_c[d] = wc.point[d] - x[d];
+      }
+      barycentric(tri.v[0], tri.v[1], tri.v[2], wc.point, c.bary);
+      candidates_.push_back(c);
     }
   }
 }
@@ -184,9 +439,8 @@ void FixWallGranFacetMerge::resolve_particle(int iMesh, const Candidate* first, 
 
   facets_.clear();
   for (int k = 0; k < n; ++k) {
-    const double* d = first[k].delta; // centre -> wall: the normal is its opposite
-    const double minus_d[3] = {-d[0], -d[1], -d[2]};
-    facets_.push_back({mesh->id(first[k].triangle), -first[k].deltan, unit_or_zero(minus_d)});
+    const double* nk = first[k].normal;
+    facets_.push_back({mesh->id(first[k].triangle), -first[k].deltan, {nk[0], nk[1], nk[2]}});
   }
   contact::merge_facet_contacts(facets_, cos_merge_, resolved_as_);
 
@@ -255,7 +509,10 @@ void FixWallGranFacetMerge::resolve_particle(int iMesh, const Candidate* first, 
         std::copy(from, from + dnum(), contact_history);
       }
     }
-    resolve(iMesh, c, contact_history);
+    if (superquadric_)
+      resolve_superquadric(iMesh, c, contact_history);
+    else
+      resolve(iMesh, c, contact_history);
   }
 }
 
@@ -281,6 +538,37 @@ void FixWallGranFacetMerge::resolve(int iMesh, const Candidate& c, double* histo
   s.deltan = -c.deltan;
   for (int d = 0; d < 3; ++d) s.delta[d] = -c.delta[d];
   impl->compute_force(this, s, c.deltan <= 0.0, v_wall, fix_mesh, iMesh, mesh, c.triangle);
+}
+
+void FixWallGranFacetMerge::resolve_superquadric(int iMesh, const Candidate& c, double* history) {
+  // One contact through the surface superquadric adapter, with triangle_contact's geometry.
+  LAMMPS_NS::FixMeshSurface* fix_mesh = FixMesh_list_[iMesh];
+  TriMesh* mesh = fix_mesh->triMesh();
+  double v_wall[3] = {0.0, 0.0, 0.0};
+  auto* v_mesh = mesh->prop().getElementProperty<LAMMPS_NS::MultiVectorContainer<double, 3, 3>>("v");
+  if (v_mesh) {
+    double*** v = v_mesh->begin();
+    for (int d = 0; d < 3; ++d)
+      v_wall[d] = c.bary[0] * v[c.triangle][0][d] + c.bary[1] * v[c.triangle][1][d] +
+                  c.bary[2] * v[c.triangle][2][d];
+  }
+  SuperquadricWallContact contact;
+  for (int d = 0; d < 3; ++d) {
+    contact.n[d] = c.normal[d];
+    contact.r_c[d] = c.r_c[d];
+  }
+  contact.overlap = -c.deltan;
+  LIGGGHTS::ContactModels::SurfacesIntersectData& s = sidata_;
+  s.is_wall = true;
+  s.i = c.particle;
+  s.mesh = mesh;
+  s.fix_mesh = fix_mesh;
+  s.contact_history = history;
+  current_normal_ = contact.n;
+  superquadric_wall_->compute_superquadric_force(this, s, contact, v_wall, fix_mesh, iMesh, mesh,
+                                                 c.triangle);
+  current_normal_ = nullptr;
+  note_overlap(c.particle, contact.overlap);
 }
 
 } // namespace erodem::plugins

@@ -19,8 +19,18 @@
 // across an edge), the new facet's contact takes over the history (tangential spring) of the
 // previous step's contact with the nearest normal (contact::continued_contact).
 //
+// Superquadric particles (atom_style superquadric with `surface superquadric`,
+// docs/fix_wall_gran.md "Superquadric particles"): the candidates of a mesh come from the same mesh
+// neighbour list (built on the bounding radius), their geometry from superquadric::triangle_contact
+// (face, active edge, active corner: overlap, normal, contact point); merging and history hand-over
+// are the sphere policy's; each kept contact goes through the SuperquadricWall adapter
+// (superquadric_wall.h) instead of LIGGGHTS' sphere adapter. Primitive xplane/yplane/zplane walls:
+// the deepest point is the support point along the inward wall normal. Overlaps beyond half the
+// smallest half-axis are warned about once per run; the run's largest overlap / smallest half-axis
+// is logged at its end.
+//
 // State: none of its own; the contact history is LIGGGHTS' (fix contacthistory/mesh: migrates
-// with the particles, in restart files). Primitive walls are untouched.
+// with the particles, in restart files). Primitive walls with spheres are untouched.
 #pragma once
 
 #include <vector>
@@ -30,6 +40,9 @@
 
 namespace erodem::plugins {
 
+class ISuperquadricWall;
+struct SuperquadricWallContact;
+
 class FixWallGranFacetMerge : public LAMMPS_NS::FixWallGran {
 public:
   // Facet merge angle when the keyword is not given [deg] (docs/fix_wall_gran.md, "Default").
@@ -38,9 +51,17 @@ public:
   FixWallGranFacetMerge(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
 
   void init() override;
+  void setup(int vflag) override;
+  void post_run() override;
+
+  // The unit normal (wall -> particle) of the superquadric contact being resolved, for the mesh
+  // modules (fix wear/siem), whose callback only gets the lever arm; nullptr for spheres and
+  // outside a contact.
+  const double* superquadric_contact_normal() const { return current_normal_; }
 
 protected:
   void post_force_mesh(int vflag) override;
+  void post_force_primitive(int vflag) override;
 
 private:
   // The fix's arguments without `facet_merge_angle DEG` (which the stock parser would reject),
@@ -51,7 +72,10 @@ private:
     bool given = false;
     const char* bad_value = nullptr; // non-numeric or missing value, reported after construction
   };
-  static StrippedArgs strip_merge_keyword(int narg, char** arg);
+  static StrippedArgs strip_merge_keyword(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
+  // `surface superquadric` with a model combination outside superquadric_gran_styles.h: refused
+  // by name before LIGGGHTS' own parser would fall back to its stub.
+  static void refuse_unsupported_superquadric_models(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
   FixWallGranFacetMerge(LAMMPS_NS::LAMMPS* lmp, StrippedArgs&& args);
 
   // One candidate contact of a particle with a triangle of the current mesh.
@@ -62,10 +86,26 @@ private:
     double delta[3]; // centre -> closest point [m]
     double bary[3];
     int barysign;  // 7: face contact
+    // Superquadrics only (triangle_contact): normal wall -> particle, centre -> contact point.
+    double normal[3];
+    double r_c[3];
   };
   void collect_candidates(int iMesh);
+  void collect_superquadric_candidates(int iMesh);
   void resolve_particle(int iMesh, const Candidate* first, int n);
   void resolve(int iMesh, const Candidate& c, double* history);
+  void resolve_superquadric(int iMesh, const Candidate& c, double* history);
+  void post_force_superquadric_plane();
+  // Overlap bookkeeping of superquadric contacts (warning, end-of-run log).
+  void note_overlap(int ip, double overlap);
+
+  bool superquadric_ = false;              // atom_style superquadric (and surface superquadric)
+  ISuperquadricWall* superquadric_wall_ = nullptr;  // impl, when surface superquadric
+  int plane_dim_ = -1;                     // primitive xplane/yplane/zplane: 0/1/2
+  const double* current_normal_ = nullptr;
+  double largest_overlap_ratio_ = 0.0;     // this run, this rank: overlap / smallest half-axis
+  int largest_overlap_tag_ = 0;
+  bool overlap_warned_ = false;
 
   double merge_angle_;     // [deg]; 0: off
   double cos_merge_;       // > 1 when off
