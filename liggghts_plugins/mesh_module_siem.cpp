@@ -11,6 +11,7 @@
 #include "fix_mesh_surface.h"
 #include "fix_property_atom.h"
 #include "fix_wall_gran.h"
+#include "fix_wall_gran_facet_merge.h"
 #include "physics/siem.h"
 #include "physics/vec3.h"
 #include "scalar_container.h"
@@ -57,7 +58,7 @@ int& no_arguments() {
 MeshModuleSiem::MeshModuleSiem(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::FixMeshSurface* fix_mesh_surface,
                                LAMMPS_NS::FixWallGran* wall, const SiemSettings& settings)
     : MeshModule(lmp, no_arguments(), 0, nullptr, fix_mesh_surface), wall_(wall),
-      settings_(settings) {
+      contact_normals_(dynamic_cast<const FixWallGranFacetMerge*>(wall)), settings_(settings) {
   // Totals travel with their triangle between ranks (comm_exchange_borders); the per-step
   // increments are summed from ghost copies onto owners (comm_reverse).
   energy_ = element_property(kEnergyName, "comm_exchange_borders");
@@ -168,8 +169,14 @@ void MeshModuleSiem::add_particle_contribution(int ip, double* frc, double* delt
   const bool begins = contact_begins(ip);
   const Vec3 lever = to_vec(delta);
   const double lever_len = physics::norm(lever);
-  // n = 0 only if the centre lies on the triangle (overlap = radius): no direction, no shear.
-  const Vec3 n = lever_len > 0.0 ? (1.0 / lever_len) * lever : Vec3{0.0, 0.0, 0.0};
+  // A superquadric's contact normal comes from the wall fix (its lever arm is not along it).
+  // Spheres: n = 0 only if the centre lies on the triangle (overlap = radius): no direction, no
+  // shear.
+  const double* sq_normal = contact_normals_ ? contact_normals_->superquadric_contact_normal()
+                                             : nullptr;
+  const Vec3 n = sq_normal != nullptr ? to_vec(sq_normal)
+                 : lever_len > 0.0    ? (1.0 / lever_len) * lever
+                                      : Vec3{0.0, 0.0, 0.0};
   const Vec3 v_rel = to_vec(atom->v[ip]) - to_vec(v_wall);
   if (accumulating_ && begins) {
     (*impacts_step_)(iTri) += 1.0;

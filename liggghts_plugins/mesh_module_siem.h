@@ -3,7 +3,8 @@
 // particle-wall contact of that mesh with the force on the particle.
 //
 // Per contact step (docs/model.md eq. 28, physics/siem.h for the sign convention):
-//   n = delta/|delta| (delta: particle centre -> contact point), F_ct = F - (F.n) n with F the
+//   n = delta/|delta| (delta: particle centre -> contact point; for a superquadric the wall fix's
+//   contact normal, which is not along the lever arm), F_ct = F - (F.n) n with F the
 //   contact force on the particle, v_c = v + omega x delta - v_wall, v_t = v_c - (v_c.n) n,
 //   dE = -F_ct.v_t dt while F_ct.v_t < 0 and F_ct.(v - v_wall) < 0,
 // with F_ct the mean of this and the previous step's tangential force of the same contact, i.e.
@@ -41,6 +42,8 @@ template <typename T> class ScalarContainer;
 } // namespace LAMMPS_NS
 
 namespace erodem::plugins {
+
+class FixWallGranFacetMerge;
 
 // What the module needs of fix wear/siem's keywords (no defaults here: they are the fix's
 // keyword table's).
@@ -122,6 +125,9 @@ private:
                      const double* delta);
 
   LAMMPS_NS::FixWallGran* wall_;
+  // The same wall as erodem's fix wall/gran (always, as erodem registers it over the stock one):
+  // it gives the contact normal of superquadric contacts.
+  const FixWallGranFacetMerge* contact_normals_ = nullptr;
   SiemSettings settings_;
   LAMMPS_NS::FixPropertyAtom* contact_state_ = nullptr;
 

@@ -157,11 +157,18 @@ void SuperquadricWall<ContactModel>::compute_superquadric_force(
   s.omega_i = omega;
 
   LIGGGHTS::ContactModels::ForceData i_forces, j_forces;  // zeroed by their constructor
-  double contact_point[3];
-  for (int d = 0; d < 3; ++d) contact_point[d] = x[d] + c.r_c[d];
+  // The point on the wall surface under the contact point (for the outputs and the mesh
+  // modules): the deepest point of the body moved out by the overlap, i.e. r_c + overlap/2 n from
+  // the centre. For a sphere it is the closest wall point LIGGGHTS' sphere adapter reports, so
+  // fix wear/siem's lever arm and contact velocity are those of the sphere path.
+  double wall_point[3], centre_to_wall[3];
+  for (int d = 0; d < 3; ++d) {
+    centre_to_wall[d] = c.r_c[d] + 0.5 * c.overlap * c.n[d];
+    wall_point[d] = x[d] + centre_to_wall[d];
+  }
   const bool local = wg->compute_wall_gran_local() && wg->addflag();
   if (local) wg->compute_wall_gran_local()->add_wall_1(iMesh, mesh ? mesh->id(iTri) : 0, ip,
-                                                       contact_point, vwall);
+                                                       wall_point, vwall);
 
   cmodel_.surfacesIntersect(s, i_forces, j_forces);
   cmodel_.endSurfacesIntersect(s, mesh, i_forces, j_forces);
@@ -183,7 +190,7 @@ void SuperquadricWall<ContactModel>::compute_superquadric_force(
   const int id_tri = mesh ? mesh->id(iTri) : 0;
   if (wg->store_force_contact() && update->ntimestep % wg->store_force_contact_every() == 0)
     wg->add_contactforce_wall(ip, i_forces, id_tri);
-  double centre_from_contact[3] = {-c.r_c[0], -c.r_c[1], -c.r_c[2]};
+  double centre_from_contact[3] = {-centre_to_wall[0], -centre_to_wall[1], -centre_to_wall[2]};
   if (wg->store_force_contact_stress())
     wg->add_contactforce_stress_wall(ip, i_forces, centre_from_contact, vwall, id_tri);
   if (local) {
@@ -200,10 +207,7 @@ void SuperquadricWall<ContactModel>::compute_superquadric_force(
     for (int d = 0; d < 3; ++d) f_pw[d] = i_forces.delta_F[d];
   if (wg->store_force())
     for (int d = 0; d < 3; ++d) wg->fix_wallforce()->array_atom[ip][d] += f_pw[d];
-  if (fix_mesh) {
-    double lever[3] = {c.r_c[0], c.r_c[1], c.r_c[2]};
-    fix_mesh->add_particle_contribution(ip, f_pw, lever, iTri, vwall);
-  }
+  if (fix_mesh) fix_mesh->add_particle_contribution(ip, f_pw, centre_to_wall, iTri, vwall);
 }
 
 // Adds the `fix wall/gran` creators of every combination in superquadric_gran_styles.h to

@@ -57,3 +57,15 @@ foreach(check binding dump top flip mpi restart errors)
   set_tests_properties(plugins_superquadric_${check} PROPERTIES LABELS fast TIMEOUT 180
                        ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
 endforeach()
+
+# Superquadric particles in fix wall/gran with surface superquadric: sphere limit, rest height,
+# rocking frequency, impacts against an independent integration, edges/corners, MPI, restart,
+# overlap warning and bad input (superquadric_wall_checks.py).
+set(ERODEM_SQ_WALL_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/superquadric_wall_checks.py)
+foreach(check sphere_limit rest rocking impacts edges mpi restart overlap errors)
+  add_test(NAME plugins_superquadric_wall_${check}
+           COMMAND ${ERODEM_PYTHON} ${ERODEM_SQ_WALL_CHECKS} ${check} --erodem $<TARGET_FILE:erodem>
+                   --mpirun ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(plugins_superquadric_wall_${check} PROPERTIES LABELS fast TIMEOUT 300
+                       ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
+endforeach()
