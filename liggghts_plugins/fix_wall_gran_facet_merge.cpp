@@ -232,12 +232,12 @@ void FixWallGranFacetMerge::post_run() {
   char line[320];
   if (all.ratio > 0.0)
     std::snprintf(line, sizeof line,
-                  "fix wall/gran (erodem): largest superquadric wall overlap of the run: %.4g of "
-                  "the smallest half-axis (particle %d)\n",
-                  all.ratio, all.tag);
+                  "fix wall/gran %s (erodem): largest superquadric wall overlap of the run: %.4g "
+                  "of the smallest half-axis (particle %d)\n",
+                  id, all.ratio, all.tag);
   else
     std::snprintf(line, sizeof line,
-                  "fix wall/gran (erodem): no superquadric wall contact in this run\n");
+                  "fix wall/gran %s (erodem): no superquadric wall contact in this run\n", id);
   if (screen) std::fputs(line, screen);
   if (logfile) std::fputs(line, logfile);
 }
