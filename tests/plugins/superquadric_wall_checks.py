@@ -22,7 +22,8 @@ independently (closed forms, or an integration of the same contact law written i
   impacts       normal and oblique impacts of a triaxial ellipsoid at several orientations on a mesh
                 wall against an independent integration here of the same law (rigid body with
                 quaternion, ellipsoid support point in closed form, hooke/stiffness: k_n overlap +
-                gamma_n m v_n, tangential spring with Coulomb limit): rebound velocity and spin; the
+                gamma_n m v_n, tangential spring with Coulomb limit): rebound velocity, spin and
+                fix wear/siem's shear energy (with the superquadric's contact normal); the
                 centred normal impact rebounds at the restitution e set through gamma_n
                 (damped-oscillator closed form, Ting & Corkum 1992).
   edges         elastic, frictionless impacts on the convex edge of a roof (two facets at 120 deg)
@@ -360,7 +361,10 @@ def reference_impact(axes, quat, x0, v0, w0, kn, kt, gamman, mu, dt, steps):
     """Ellipsoid on the plane z = 0 (normal +z): rigid body (angular momentum, quaternion) with the
     contact law integrated by velocity Verlet (kick-drift-kick); the contact point is the body's
     deepest point (support point along -z: A^2 d / sqrt(d^T A^2 d) in the body frame) moved up by
-    half the overlap. Returns v, omega at the end."""
+    half the overlap. Returns v, omega at the end and the SIEM shear energy (docs/model.md eq. 28,
+    sign convention of docs/fix_wear_siem.md): dE = -F_t . v_t dt while F_t . v_t < 0 and
+    F_t . v < 0, F_t the tangential contact force on the particle, v_t the tangential velocity of
+    the wall point under the contact point (centre + r_c + overlap/2 n)."""
     a = np.asarray(axes, float)
     m = ellipsoid_mass(*a)
     inertia = m / 5.0 * np.array([a[1] ** 2 + a[2] ** 2, a[0] ** 2 + a[2] ** 2, a[0] ** 2 + a[1] ** 2])
@@ -369,6 +373,7 @@ def reference_impact(axes, quat, x0, v0, w0, kn, kt, gamman, mu, dt, steps):
     L = rotation(q) @ (inertia * (rotation(q).T @ np.array(w0, float)))
     n = np.array([0.0, 0.0, 1.0])
     shear = np.zeros(3)
+    e_shear = 0.0
 
     def omega_of(q, L):
         R = rotation(q)
@@ -396,7 +401,13 @@ def reference_impact(axes, quat, x0, v0, w0, kn, kt, gamman, mu, dt, steps):
             ft = ft * (mu * abs(fn) / np.linalg.norm(ft)) if np.linalg.norm(sh) > 0 else 0 * ft
             sh = -ft / kt
         if update:
+            nonlocal e_shear
             shear = sh
+            lever = r_c + 0.5 * overlap * n
+            vw = v + np.cross(omega_of(q, L), lever)
+            vwt = vw - np.dot(vw, n) * n
+            if np.dot(ft, vwt) < 0.0 and np.dot(ft, v) < 0.0:
+                e_shear -= np.dot(ft, vwt) * dt
         f = fn * n + ft
         return f, np.cross(r_c, f)
 
@@ -415,7 +426,7 @@ def reference_impact(axes, quat, x0, v0, w0, kn, kt, gamman, mu, dt, steps):
         f, tq = force(x, v, q, L, True)
         v += 0.5 * dt * f / m
         L += 0.5 * dt * tq
-    return v, omega_of(q, L)
+    return v, omega_of(q, L), e_shear
 
 
 def check_impacts(args, tmp):
@@ -442,13 +453,17 @@ def check_impacts(args, tmp):
         lines += ["fix wall all mesh/surface file floor.stl type 2",
                   "fix wg all wall/gran model hooke/stiffness tangential history surface "
                   "superquadric mesh n_meshes 1 meshes wall",
-                  "fix integr all nve/superquadric", "timestep %r" % dt]
+                  "fix integr all nve/superquadric", "timestep %r" % dt,
+                  "fix wear all wear/siem mesh wall flow_pressure 1e9 k 4 file wear_%s_*.csv "
+                  "every %d" % (cname, steps)]
         lines += dump_lines(steps, cname) + ["run %d" % steps]
         run(args, tmp, "\n".join(lines) + "\n", cname)
+        e_run = sum(read_wear_energy(os.path.join(tmp, "wear_%s_%d.csv" % (cname, steps))).values())
         last = read_dump(os.path.join(tmp, "dump." + cname))[steps]
         v = np.array([last[k][0] for k in ("vx", "vy", "vz")])
         w = np.array([last[k][0] for k in ("omegax", "omegay", "omegaz")])
-        v_ref, w_ref = reference_impact(axes, q, x0, v0, w0, kn, kt, gamman, mu, dt / 4, 4 * steps)
+        v_ref, w_ref, e_ref = reference_impact(axes, q, x0, v0, w0, kn, kt, gamman, mu, dt / 4,
+                                               4 * steps)
         v_scale = np.linalg.norm(v0)
         w_scale = max(np.linalg.norm(w_ref), v_scale / min(axes) * 0.01)
         dv = np.linalg.norm(v - v_ref) / v_scale
@@ -457,11 +472,15 @@ def check_impacts(args, tmp):
               "impacts %s: rebound v %s vs reference %s (|dv|/|v0| %.1e < 2e-3), omega %s vs %s "
               "(relative %.1e < 5e-3)" % (cname, np.round(v, 5), np.round(v_ref, 5), dv,
                                            np.round(w, 2), np.round(w_ref, 2), dw))
+        e_kin = 0.5 * m * float(np.dot(v0, v0))
+        check(abs(e_run - e_ref) < 1e-2 * max(e_ref, 1e-3 * e_kin),
+              "impacts %s: fix wear/siem E_shear %.4e J vs reference %.4e J (1e-2 of it, or of "
+              "1e-3 of the impact energy %.2e J)" % (cname, e_run, e_ref, e_kin))
         if cname == "centred_normal":
-            e_run = -v[2] / v0[2]
-            check(abs(e_run - e) < 2e-3 and np.linalg.norm(w) < 1e-6,
+            e_n = -v[2] / v0[2]
+            check(abs(e_n - e) < 2e-3 and np.linalg.norm(w) < 1e-6,
                   "impacts centred normal: restitution %.5f, set %.3f; no spin (|omega| %.1e)"
-                  % (e_run, e, np.linalg.norm(w)))
+                  % (e_n, e, np.linalg.norm(w)))
 
 
 # --- edges and corners --------------------------------------------------------------------------------
