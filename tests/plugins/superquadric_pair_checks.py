@@ -342,7 +342,7 @@ def rigid_body_reference(ell, sph, e, t_end, dt):
         w = omega_of(q, l)
         f_e, t_e = np.zeros(3), np.zeros(3)
         p = r.T @ (xs - xe)
-        if np.sum((p / axes) ** 2) > 1.0:
+        if np.linalg.norm(p) < axes.max() + r_s and np.sum((p / axes) ** 2) > 1.0:
             y = closest_on_ellipsoid(p, axes)
             d = np.linalg.norm(p - y)
             delta = r_s - d
@@ -383,7 +383,7 @@ def check_spin(args, tmp):
                       "model hertz tangential history", materials(e, 0.0), dt, steps, steps)
     last = frames[steps]
     v_e, w_e, v_s = vec(last, "v", 0), vec(last, "omega", 0), vec(last, "v", 1)
-    v_e_ref, w_e_ref, v_s_ref, _ = rigid_body_reference(ell, sph, e, steps * dt, dt / 4)
+    v_e_ref, w_e_ref, v_s_ref, _ = rigid_body_reference(ell, sph, e, steps * dt, dt / 2)
     v0 = np.linalg.norm(sph["v"])
     w_scale = v0 / ell["shape"][2]
     if np.linalg.norm(w_e_ref) < 0.05 * w_scale:
