@@ -4,7 +4,9 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -93,8 +95,14 @@ struct SuperquadricPairPass {
     void (*end)(void* model, LIGGGHTS::ContactModels::SurfacesIntersectData&,
                 LIGGGHTS::ContactModels::ForceData&, LIGGGHTS::ContactModels::ForceData&);
   };
+  // Per pair style: the first step of the run in which an overlap warning was given (once per run
+  // and rank).
+  struct State {
+    int normal_offset = -1;  // history index of the warm-start normal; -1 without settings()
+    long long warned_run = -1;
+  };
   static void run(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::PairGran* pg, int eflag, int vflag,
-                  int addflag, int normal_offset, const ModelCalls& model);
+                  int addflag, State& state, const ModelCalls& model);
 };
 
 template <typename Style>
@@ -122,7 +130,7 @@ class SuperquadricPair : private LAMMPS_NS::Pointers,
       const std::string msg = "pair_style gran ... surface superquadric: " + settings.error_message;
       error->all(FLERR, msg.c_str());
     }
-    normal_offset_ = hsetup->add_history_value("sq_normal_x", "0");
+    state_.normal_offset = hsetup->add_history_value("sq_normal_x", "0");
     hsetup->add_history_value("sq_normal_y", "0");
     hsetup->add_history_value("sq_normal_z", "0");
   }
@@ -143,7 +151,7 @@ class SuperquadricPair : private LAMMPS_NS::Pointers,
 
   void compute_force(LAMMPS_NS::PairGran* pg, int eflag, int vflag, int addflag) override {
     const SuperquadricPairPass::ModelCalls calls{&cmodel_, &begin_pass, &intersect, &end_pass};
-    SuperquadricPairPass::run(lmp, pg, eflag, vflag, addflag, normal_offset_, calls);
+    SuperquadricPairPass::run(lmp, pg, eflag, vflag, addflag, state_, calls);
   }
 
   int get_history_offset(const std::string name) override {
@@ -168,7 +176,7 @@ class SuperquadricPair : private LAMMPS_NS::Pointers,
   }
 
   ContactModel cmodel_;
-  int normal_offset_ = -1;
+  SuperquadricPairPass::State state_;
 };
 
 // Reads the stored hash (rank 0 holds the file) and refuses a restart of another model.
@@ -182,8 +190,49 @@ void SuperquadricPair<Style>::read_restart_settings(FILE* fp, int64_t hash) {
 
 }  // namespace
 
+namespace {
+
+// Table 1's k_n is soft for small grains (docs/physics.md, "The study's aspect ratios"): the
+// contact geometry means little once the overlap is a good part of the body, so say so.
+constexpr double kOverlapWarnFraction = 0.5;
+
+void note_overlap(LAMMPS_NS::LAMMPS* lmp, SuperquadricPairPass::State& state,
+                  const LAMMPS_NS::Atom& atom, int i, int j, double overlap) {
+  const double* si = atom.shape[i];
+  const double* sj = atom.shape[j];
+  const double smallest = std::min({si[0], si[1], si[2], sj[0], sj[1], sj[2]});
+  if (overlap <= kOverlapWarnFraction * smallest) return;
+  if (state.warned_run == lmp->update->firststep) return;
+  state.warned_run = lmp->update->firststep;
+  char msg[400];
+  std::snprintf(msg, sizeof msg,
+                "%s: particles %d and %d overlap by %g m = %.3g of the smaller smallest half-axis "
+                "%g m (more than %g: k_n soft or the time step large for these shapes; warned once "
+                "per run and rank)",
+                kStyle, atom.tag[i], atom.tag[j], overlap, overlap / smallest, smallest,
+                kOverlapWarnFraction);
+  lmp->error->warning(FLERR, msg);  // screen and log of rank 0
+  if (lmp->screen == nullptr && lmp->logfile == nullptr)
+    std::fprintf(stderr, "WARNING: %s\n", msg);  // ranks > 0 have neither
+}
+
+// The sphere the model sees would have its centres on the wrong sides.
+[[noreturn]] void overlap_too_large(LAMMPS_NS::LAMMPS* lmp, int tag_i, int tag_j, double overlap,
+                                    double radsum) {
+  char msg[300];
+  std::snprintf(msg, sizeof msg,
+                "%s: particles %d and %d overlap by %g m, more than the sum of their "
+                "volume-equivalent radii %g m (time step far too large for k_n)",
+                kStyle, tag_i, tag_j, overlap, radsum);
+  lmp->error->one(FLERR, msg);
+  std::abort();  // error->one does not return
+}
+
+}  // namespace
+
 void SuperquadricPairPass::run(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::PairGran* pg, int eflag,
-                               int vflag, int addflag, int normal_offset, const ModelCalls& model) {
+                               int vflag, int addflag, State& state, const ModelCalls& model) {
+  const int normal_offset = state.normal_offset;
   if (eflag || vflag) {
     pg->ev_setup(eflag, vflag);
   } else {
@@ -260,6 +309,8 @@ void SuperquadricPairPass::run(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::PairGran* pg, 
       const double radj = volume_equivalent_radius(volume[j]);
       const double radsum = radi + radj;
       const double r = radsum - c.overlap;
+      if (!(r > 0.0)) overlap_too_large(lmp, tag[i], tag[j], c.overlap, radsum);
+      note_overlap(lmp, state, atom, i, j, c.overlap);
       const physics::Vec3 point = vec(c.point);
       const physics::Vec3 r_ci = point - vec(x[i]);
       const physics::Vec3 r_cj = point - vec(x[j]);

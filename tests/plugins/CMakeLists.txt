@@ -64,7 +64,7 @@ endforeach()
 set(ERODEM_SUPERQUADRIC_PAIR_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/superquadric_pair_checks.py)
 # `tutorial` runs LIGGGHTS' own in.particle_particle from the liggghts-doc package (exit 77 =
 # skipped when the package is missing, a failure in CI: tests/support/require.py).
-foreach(check sphere headon conserve spin mpi restart errors tutorial)
+foreach(check sphere headon conserve spin mpi restart overlap errors tutorial)
   add_test(NAME plugins_superquadric_pair_${check}
            COMMAND ${ERODEM_PYTHON} ${ERODEM_SUPERQUADRIC_PAIR_CHECKS} ${check}
                    --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE}

@@ -27,6 +27,7 @@ with values computed here, independently of erodem's geometry library:
             (tangential history and the warm-start normal of the pair carried over; e = 1, since
             LIGGGHTS' first force after a restart sees the full-step velocity, not the half-step one,
             so damping differs across any restart, the stock sphere pair's too).
+  overlap   an overlap beyond half the smallest half-axis is warned about once per run.
   errors    bad input refused with a message naming it: `surface superquadric` on atom_style
             sphere, atom_style superquadric without it, a model combination not offered.
   tutorial  LIGGGHTS' own Tutorials_public/superquadric/in.particle_particle (liggghts-doc), run
@@ -619,7 +620,26 @@ def check_tutorial(args, tmp):
     print("OK tutorial (in.particle_particle unchanged): " + "; ".join(report))
 
 
-CHECKS = {"tutorial": check_tutorial, "sphere": check_sphere, "headon": check_headon, "conserve": check_conserve,
+def check_overlap(args, tmp):
+    """A hard head-on impact of two oblate bodies on a soft spring: the peak overlap, from the
+    undamped spring, v_rel sqrt(m*/k_n)-like, exceeds half the smallest half-axis c;
+    the pair warns once (naming both particles and the ratio)."""
+    a, c = 1.0e-3, 0.3e-3
+    bodies = [dict(x=(0, 0, -c - 1e-5), v=(0, 0, 1.5), shape=(a, a, c)),
+              dict(x=(0, 0, c + 1e-5), v=(0, 0, -1.5), shape=(a, a, c))]
+    text = script("overlap", "superquadric", bodies, "model hooke/stiffness tangential history",
+                  materials(0.9, 0.5, kn=200.0), 1e-6, 400, 400)
+    proc, out = run_input(args.erodem, args, tmp, text, "overlap")
+    lines = [l for l in out.splitlines() if "WARNING" in l and "overlap by" in l]
+    log = open(os.path.join(tmp, "log.overlap")).read()
+    in_log = [l for l in log.splitlines() if "WARNING" in l and "overlap by" in l]
+    if len(in_log) != 1 or "particles 1 and 2" not in in_log[0] or "smallest half-axis" not in in_log[0]:
+        sys.exit("FAIL overlap: expected one warning naming particles 1 and 2 in the log, got:\n%s"
+                 % "\n".join(in_log or lines))
+    print("OK overlap: " + in_log[0].strip())
+
+
+CHECKS = {"tutorial": check_tutorial, "overlap": check_overlap, "sphere": check_sphere, "headon": check_headon, "conserve": check_conserve,
           "spin": check_spin, "mpi": check_mpi, "restart": check_restart, "errors": check_errors}
 
 
