@@ -80,7 +80,6 @@ void add_torque(ForceData& forces, const physics::Vec3& t) {
   for (int k = 0; k < 3; ++k) forces.delta_torque[k] += t[k];
 }
 
-
 // The per-step work that does not depend on the contact model, compiled once rather than per
 // model combination: the loop over the neighbour list, the narrow phase, the lever-arm corrections
 // and the force bookkeeping. The model is reached through three plain function pointers (begin of
@@ -95,11 +94,10 @@ struct SuperquadricPairPass {
     void (*end)(void* model, LIGGGHTS::ContactModels::SurfacesIntersectData&,
                 LIGGGHTS::ContactModels::ForceData&, LIGGGHTS::ContactModels::ForceData&);
   };
-  // Per pair style: the first step of the run in which an overlap warning was given (once per run
-  // and rank).
+  // What one pair style keeps between steps.
   struct State {
     int normal_offset = -1;  // history index of the warm-start normal; -1 without settings()
-    long long warned_run = -1;
+    long long warned_run = -1;  // firststep of the run that has had its overlap warning
   };
   static void run(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::PairGran* pg, int eflag, int vflag,
                   int addflag, State& state, const ModelCalls& model);
