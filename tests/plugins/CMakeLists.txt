@@ -67,10 +67,10 @@ set(ERODEM_SUPERQUADRIC_PAIR_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/superquadric_pai
 foreach(check sphere headon conserve spin mpi restart overlap errors tutorial)
   add_test(NAME plugins_superquadric_pair_${check}
            COMMAND ${ERODEM_PYTHON} ${ERODEM_SUPERQUADRIC_PAIR_CHECKS} ${check}
-                   --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE}
-                   --support ${ERODEM_TEST_SUPPORT})
+                   --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE})
   set_tests_properties(plugins_superquadric_pair_${check} PROPERTIES LABELS fast TIMEOUT 300
-                       SKIP_RETURN_CODE 77 ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
+                       SKIP_RETURN_CODE 77
+                       ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}:${ERODEM_TEST_SUPPORT}")
 endforeach()
 
 # fix particletemplate/superquadric (with particledistribution/discrete, insert/pack, insert/stream)

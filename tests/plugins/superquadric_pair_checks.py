@@ -37,11 +37,16 @@ with values computed here, independently of erodem's geometry library:
 import argparse
 import math
 import os
+import re
+import shutil
+import subprocess
 import sys
 import tempfile
+import unittest
 
 import numpy as np
 
+from liggghts_log import MPI_ENV
 from superquadric_checks import read_dump, rotation, run_input, sq_inertia, sq_volume
 
 BOX = (-0.02, 0.02, -0.02, 0.02, -0.02, 0.02)   # m
@@ -533,15 +538,11 @@ def thermo_rows(log):
 
 
 def run_tutorial(args, tmp, b1, b2, angle):
-    import re
-    import shutil
     work = os.path.join(tmp, "tut_%g_%g_%g" % (b1, b2, angle))
     os.makedirs(work)
     shutil.copy(TUTORIAL, work)
-    cmd = [args.erodem, "-in", "in.particle_particle", "-var", "blockiness1", str(b1), "-var",
+    cmd = [os.path.abspath(args.erodem), "-in", "in.particle_particle", "-var", "blockiness1", str(b1), "-var",
            "blockiness2", str(b2), "-var", "angle", str(angle), "-log", "log.tut", "-screen", "none"]
-    import subprocess
-    from liggghts_log import MPI_ENV
     proc = subprocess.run(cmd, cwd=work, env=dict(os.environ, **MPI_ENV), capture_output=True,
                           text=True, timeout=600)
     log = os.path.join(work, "log.tut")
@@ -567,9 +568,7 @@ def check_tutorial(args, tmp):
     1/60 of the contact; measured 1.1e-3), and no spin. Tilted blocky bodies (4 4, 10 degrees): total
     momentum and angular momentum about the origin conserved, kinetic energy (c_kin_e + c_rke of
     the script's thermo) never above its start, and spin made by the off-axis contact."""
-    import unittest
-    sys.path.insert(0, args.support)
-    from require import require
+    from require import require   # tests/support, on PYTHONPATH from the ctest registration
     try:
         require(os.path.exists(TUTORIAL), "%s missing: apt-get install liggghts-doc "
                                           "(scripts/install-deps.sh)" % TUTORIAL)
@@ -650,9 +649,6 @@ def main():
     parser.add_argument("--erodem", required=True)
     parser.add_argument("--liggghts", help="unused; accepted like the other check scripts")
     parser.add_argument("--mpirun", default="mpirun")
-    parser.add_argument("--support", default=os.path.join(os.path.dirname(__file__), "..",
-                                                          "support"),
-                        help="tests/support (require.py)")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         CHECKS[args.check](args, tmp)
