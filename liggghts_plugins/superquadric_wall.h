@@ -3,7 +3,7 @@
 // through a LIGGGHTS contact model ContactModel<GranStyle<N,T,C,R,5>>, and then does what LIGGGHTS'
 // stock wall adapter (Walls::Granular) does with the result: force and torque update,
 // store_force / store_force_contact, compute wall/gran/local, and the mesh modules' callback
-// (fix wear/siem, stress) with the true lever arm.
+// (fix wear/siem, stress) with the wall point under the contact point as lever arm.
 //
 // The contact model sees a sphere of the volume-equivalent radius radi = (3V/4pi)^(1/3) (as in
 // LIGGGHTS-PUBLIC) with its contact point on the normal; the lever-arm corrections of
