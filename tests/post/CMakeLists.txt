@@ -7,6 +7,7 @@ list(APPEND ERODEM_POST_TESTS test_report)   # erodem-report on synthetic studie
 list(APPEND ERODEM_POST_TESTS test_penetration)   # erodem-penetration (validation studies)
 list(APPEND ERODEM_POST_TESTS test_committed_results)   # committed study results regenerate
 list(APPEND ERODEM_POST_TESTS test_wall_life)     # remaining wall life on synthetic fields
+list(APPEND ERODEM_POST_TESTS test_report_radius)   # report: bend radius (s/D), wall life section
 foreach(t IN LISTS ERODEM_POST_TESTS)
   add_test(NAME post_${t}
            COMMAND ${ERODEM_PYTHON} -m unittest -v ${t}

@@ -20,7 +20,7 @@ import numpy as np
 import fixtures as fx
 from erodem.post.post import post_files
 from erodem_gas.bend import BendGeometry
-from require import require_tools
+from require import require_module, require_tools
 
 from erodem.post.errors import PostError
 from erodem.post.wall_life import patch_rates, patches, wall_life
@@ -184,6 +184,63 @@ class EndToEnd(unittest.TestCase):
             with open(os.path.join(d, "post", "wall_life.json")) as f:
                 self.assertEqual(json.load(f)["life_s"], life["life_s"])
             self.assertTrue(os.path.isfile(os.path.join(d, "post", "wall_life.csv")))
+
+    def write_stl(self, path, vertices):
+        with open(path, "w") as f:
+            f.write("solid wall\n")
+            for tri in vertices:
+                f.write("  facet normal 0 0 1\n    outer loop\n")
+                for p in tri:
+                    f.write("      vertex {:.12e} {:.12e} {:.12e}\n".format(*p))
+                f.write("    endloop\n  endfacet\n")
+            f.write("endsolid wall\n")
+
+    def test_life_map_png_and_vtk_cell_field(self):
+        """wall_life.vtk holds the wall mesh with one cell per triangle, its life the CSV's
+        patch life, NaN where no wear, and hot_spot = 1 on exactly the hot triangle; the PNG is
+        drawn. A wall mesh of another geometry is refused by name, the life still written."""
+        vtk = require_module("vtk", "python3-vtk9")
+        from vtk.util.numpy_support import vtk_to_numpy
+        from erodem.post.post import read_csv_table
+        with tempfile.TemporaryDirectory() as d:
+            bj, files = self.make_case(d)
+            m = fx.wall_mesh(fx.default_bend())
+            stl = os.path.join(d, "wall.stl")
+            self.write_stl(stl, m["vertices"])
+            out = os.path.join(d, "post")
+            s = post_files(files, bj, out, wall_thickness=3e-3, wall_stl=stl)
+            self.assertEqual(s["wall_life"]["map"]["vtk"], "wall_life.vtk")
+            with open(os.path.join(out, "wall_life_map.png"), "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            r = vtk.vtkPolyDataReader()
+            r.SetFileName(os.path.join(out, "wall_life.vtk"))
+            r.ReadAllScalarsOn()
+            r.Update()
+            poly = r.GetOutput()
+            self.assertEqual(poly.GetNumberOfCells(), len(m["vertices"]))
+            cd = poly.GetCellData()
+            life = vtk_to_numpy(cd.GetArray("life_s"))
+            log_life = vtk_to_numpy(cd.GetArray("log10_life_s"))
+            hot = vtk_to_numpy(cd.GetArray("hot_spot"))
+            _, t = read_csv_table(os.path.join(out, "wall_life.csv"))
+            order = np.argsort(t["tri"])
+            np.testing.assert_allclose(life, t["patch_life_s"][order], rtol=1e-9)
+            ok = np.isfinite(life)
+            np.testing.assert_allclose(log_life[ok], np.log10(life[ok]), rtol=1e-12)
+            self.assertEqual(int(hot.sum()), 1)
+            self.assertEqual(int(np.argmax(hot)), s["wall_life"]["hot_spot"]["triangle"])
+            self.assertAlmostEqual(float(np.nanmin(life)), s["wall_life"]["life_s"], places=3)
+            # points of cell k are the STL triangle k
+            pts = vtk_to_numpy(poly.GetPoints().GetData()).reshape(-1, 3, 3)
+            np.testing.assert_allclose(pts, m["vertices"], atol=1e-12)
+            # the life at every patch radius of the sweep, the default one among them
+            sweep = {x["patch_radius_m"]: x for x in s["wall_life"]["patch_size_sweep"]}
+            self.assertEqual(sweep[5e-3]["life_s"], s["wall_life"]["life_s"])
+            other = fx.wall_mesh(fx.default_bend(R=0.041 * 1.5))
+            self.write_stl(stl, other["vertices"])
+            s = post_files(files, bj, out, wall_thickness=3e-3, wall_stl=stl)
+            self.assertIn("not the run's wall mesh", s["wall_life"]["map"]["note"])
+            self.assertIsNotNone(s["wall_life"]["life_s"])
 
     def test_command_line_and_bad_thickness(self):
         require_tools("erodem-post")

@@ -212,3 +212,30 @@ def plot_totals(series, path, title="", mass=False, xlabel="gas velocity (m/s)")
     fig.tight_layout()
     fig.savefig(path, dpi=_DPI)
     plt.close(fig)
+
+
+def plot_radius_curves(by_theta, by_s, bend_angle_deg, path, title=""):
+    """Extrados penetration rate of several geometries against the bend angle (left) and the
+    distance along the extrados in pipe diameters (right); each list [(label, x, rate, sem)]."""
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=True)
+    for ax, curves, xl in ((axes[0], by_theta, "bend angle theta (deg), 0 = bend inlet"),
+                           (axes[1], by_s, "distance along the extrados s/D = theta (R/D + 1/2)")):
+        for k, (label, x, rate, sem) in enumerate(curves):
+            color = f"C{k % 10}"
+            ax.plot(x, rate, "-", drawstyle="steps-mid", label=label, color=color, lw=1.4)
+            if sem is not None and np.any(np.isfinite(sem)):
+                ax.fill_between(x, rate - sem, rate + sem, step="mid", alpha=0.22, color=color,
+                                lw=0)
+        ax.set_xlabel(xl)
+        ax.set_xlim(left=0.0)
+        ax.grid(alpha=0.3)
+    axes[0].set_xlim(0.0, bend_angle_deg)
+    axes[0].set_ylim(bottom=0.0)
+    axes[0].set_ylabel("extrados penetration rate (m/s)")
+    axes[0].ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))
+    axes[1].legend(fontsize=8)
+    fig.suptitle(title or "extrados wear per unit area against angle and against distance",
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=_DPI)
+    plt.close(fig)

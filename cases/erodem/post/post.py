@@ -8,6 +8,7 @@ extrados peaks (erodem.post.peaks) and writes to CASE/post/:
   wall_map.csv/.png        unrolled bend wall, bend angle x circumferential angle
   peaks.csv, summary.json  peaks, total wear rates, options used
   wall_life.json/.csv      with --wall-thickness: remaining wall life (erodem.post.wall_life)
+  wall_life_map.png, wall_life.vtk   the wall coloured by life (erodem.post.life_map)
 Conventions and formats: docs/post.md.
 """
 
@@ -25,12 +26,14 @@ from erodem_gas.bend import BEND, PART_NAMES, BendGeometry
 from . import binning, peaks as peakmod, plotting
 from .errors import InputError, PostError
 from .vtkdump import KINDS as VTK_KINDS, read_vtk_dump
-from .wall_life import DEFAULT_ALLOWED_LOSS, DEFAULT_PATCH_RADIUS_M, wall_life
+from .life_map import write_life_map
+from .wall_life import DEFAULT_ALLOWED_LOSS, DEFAULT_PATCH_RADIUS_M, PATCH_RADII_M, wall_life
 from .wearfile import read_run
 
 CASE_BEND = os.path.join("geometry", "bend.json")
 CASE_WEAR_GLOB = os.path.join("dem", "wear_*.csv")
 CASE_POST = "post"
+CASE_WALL_STL = os.path.join("geometry", "wall.stl")   # the dem stage's wall mesh
 
 
 def _fmt(v):
@@ -188,58 +191,85 @@ def write_outputs(prof, found, bend, wear, out_dir, title="", mass_flow=None):
     return summary
 
 
+def hot_spot_place(bend, wear, hot):
+    """Where triangle `hot` of the wear is: part, triangle id, centroid, circumferential angle and
+    the bend angle (in the bend) or the leg position (on a leg); {} for no hot spot."""
+    if hot < 0:
+        return {}
+    loc = bend.locate(wear.centroid[hot:hot + 1])
+    part = PART_NAMES[int(loc.part[0])]
+    where = {"part": part, "triangle": int(wear.tri[hot]),
+             "centroid_m": [float(v) for v in wear.centroid[hot]],
+             "circumferential_angle_deg": float(loc.circumferential_angle_deg[0])}
+    if part == "bend":
+        where["bend_angle_deg"] = float(loc.bend_angle_deg[0])
+    else:
+        where["axial_m"] = float(loc.axial_m[0])
+    return where
+
+
+def _num(v):
+    return float(v) if v is not None and np.isfinite(v) else None
+
+
 def write_wall_life(wear, subs, bend, out_dir, thickness_m, allowed_loss=DEFAULT_ALLOWED_LOSS,
-                    patch_radius_m=DEFAULT_PATCH_RADIUS_M, mass_scale=1.0, calibrated=False):
-    """wall_life.json (shortest life, lower bound, where, settings) and wall_life.csv (every
-    patch's life) from the run's sub-windows; returns the JSON dict."""
+                    patch_radius_m=DEFAULT_PATCH_RADIUS_M, mass_scale=1.0, calibrated=False,
+                    wall_stl=None, patch_radii_m=PATCH_RADII_M):
+    """wall_life.json (shortest life, lower bound, where, settings, the life at other patch
+    radii), wall_life.csv (every patch's life) and the life map (wall_life_map.png, and
+    wall_life.vtk on the wall mesh wall_stl) from the run's sub-windows; returns the JSON dict."""
     batches = subs if subs else [wear]
     durations = np.array([b.duration for b in batches])
     # Sub-windows end on time steps, so equal ones differ by up to a step (~1e-5 relative).
     if np.ptp(durations) > 1e-3 * durations.max():
         raise PostError("wall life: the sub-windows differ in length "
                         f"({durations.min():.6g} to {durations.max():.6g} s); give equal ones")
-    res = wall_life(wear.centroid, wear.area, np.array([b.W for b in batches]),
-                    float(durations.mean()), thickness_m, allowed_loss=allowed_loss,
-                    patch_radius_m=patch_radius_m, mass_scale=mass_scale, impacts=wear.impacts,
-                    calibrated=calibrated)
-    loc = bend.locate(wear.centroid)
-    hot = res.hot_spot
-    where = {}
-    if hot >= 0:
-        part = PART_NAMES[int(loc.part[hot])]
-        where = {"part": part, "triangle": int(wear.tri[hot]),
-                 "centroid_m": [float(v) for v in wear.centroid[hot]],
-                 "circumferential_angle_deg": float(loc.circumferential_angle_deg[hot])}
-        if part == "bend":
-            where["bend_angle_deg"] = float(loc.bend_angle_deg[hot])
-        else:
-            where["axial_m"] = float(loc.axial_m[hot])
-
-    def num(v):
-        return float(v) if v is not None and np.isfinite(v) else None
-
-    out = {"life_s": num(res.life_s), "lower_bound_s": num(res.lower_bound_s),
-           "kind": ("absolute (calibrated flow pressure)" if calibrated else
-                    "relative (uncalibrated: SIEM scales with 1/p, p assumed)"),
-           "refused": res.refused, "hot_spot": where, "hot_rate_m_s": num(res.hot_rate_m_s),
-           "hot_rel_se": num(res.hot_rel_se), "hot_impacts": num(res.hot_impacts),
+    W = np.array([b.W for b in batches])
+    kw = dict(allowed_loss=allowed_loss, mass_scale=mass_scale, impacts=wear.impacts,
+              calibrated=calibrated)
+    res = wall_life(wear.centroid, wear.area, W, float(durations.mean()), thickness_m,
+                    patch_radius_m=patch_radius_m, **kw)
+    kind = ("absolute (calibrated flow pressure)" if calibrated else
+            "relative (uncalibrated: SIEM scales with 1/p, p assumed)")
+    sweep = []
+    for r in patch_radii_m:
+        o = res if r == patch_radius_m else wall_life(
+            wear.centroid, wear.area, W, float(durations.mean()), thickness_m, patch_radius_m=r,
+            replicates=0, **kw)
+        sweep.append({"patch_radius_m": r, "life_s": _num(o.life_s),
+                      "hot_rate_m_s": _num(o.hot_rate_m_s), "hot_rel_se": _num(o.hot_rel_se),
+                      "refused": o.refused})
+    out = {"life_s": _num(res.life_s), "lower_bound_s": _num(res.lower_bound_s), "kind": kind,
+           "refused": res.refused, "hot_spot": hot_spot_place(bend, wear, res.hot_spot),
+           "hot_rate_m_s": _num(res.hot_rate_m_s),
+           "hot_rel_se": _num(res.hot_rel_se), "hot_impacts": _num(res.hot_impacts),
            "assumes": "constant wear rate (no change of the wall's shape as it wears), the same "
                       "flow for the whole life",
-           "settings": res.settings}
+           "settings": res.settings, "patch_size_sweep": sweep}
     os.makedirs(out_dir, exist_ok=True)
+    loc = bend.locate(wear.centroid)
+    write_csv(os.path.join(out_dir, "wall_life.csv"),
+              ["tri", "cx_m", "cy_m", "cz_m", "bend_angle_deg", "circumferential_angle_deg",
+               "patch_rate_m_s", "patch_life_s"],
+              [wear.tri, wear.centroid[:, 0], wear.centroid[:, 1], wear.centroid[:, 2],
+               np.where(loc.part == BEND, loc.bend_angle_deg, np.nan),
+               loc.circumferential_angle_deg, res.patch_rate_m_s,
+               np.where(np.isfinite(res.patch_life_s), res.patch_life_s, np.nan)],
+              meta={"kind": kind, "thickness_m": thickness_m, "allowed_loss": allowed_loss,
+                    "patch_radius_m": patch_radius_m, "mass_scale": mass_scale,
+                    "note": "patch_life_s is NaN where the patch has no wear"})
+    # The map is an extra: a run whose wall mesh cannot be matched still gets its life.
+    try:
+        maps = write_life_map(out_dir, bend, wear, res, wall_stl,
+                              label=f"patch life (s, {kind.split(' ')[0]})")
+        out["map"] = {k: os.path.basename(v) for k, v in maps.items()}
+        if wall_stl is None and maps:
+            out["map"]["vtk_note"] = "no wall mesh given: no wall_life.vtk"
+    except PostError as e:
+        out["map"] = {"note": f"not drawn: {e}"}
     with open(os.path.join(out_dir, "wall_life.json"), "w", encoding="utf-8") as f:
         json.dump(out, f, indent=2)
         f.write("\n")
-    write_csv(os.path.join(out_dir, "wall_life.csv"),
-              ["tri", "cx_m", "cy_m", "cz_m", "bend_angle_deg", "circumferential_angle_deg",
-               "patch_life_s"],
-              [wear.tri, wear.centroid[:, 0], wear.centroid[:, 1], wear.centroid[:, 2],
-               np.where(loc.part == BEND, loc.bend_angle_deg, np.nan),
-               loc.circumferential_angle_deg,
-               np.where(np.isfinite(res.patch_life_s), res.patch_life_s, np.nan)],
-              meta={"kind": out["kind"], "thickness_m": thickness_m, "allowed_loss": allowed_loss,
-                    "patch_radius_m": patch_radius_m, "mass_scale": mass_scale,
-                    "note": "patch_life_s is NaN where the patch has no wear"})
     return out
 
 
@@ -273,13 +303,14 @@ def post_files(wear_files, bend_json, out_dir, skip_empty_windows=False,
                vtk_kind="depth", window=None, wall_density=None, mass_flow=None,
                wall_thickness=None, allowed_loss=DEFAULT_ALLOWED_LOSS,
                patch_radius=DEFAULT_PATCH_RADIUS_M, life_mass_scale=1.0, calibrated=False,
-               life_optional=False):
+               life_optional=False, wall_stl=None):
     """Post-process given wear files on a given bend; returns the summary dict.
 
     A single `.vtk` input is a LIGGGHTS mesh dump: vtk_field names its per-triangle field,
     vtk_kind says how to read it (erodem.post.vtkdump) and window = (start_s, end_s) is the time
     over which it accumulated. wall_density (kg/m3) overrides the files' value. mass_flow
-    (kg/s of particles) adds penetration per particle mass (m/kg).
+    (kg/s of particles) adds penetration per particle mass (m/kg). wall_stl: the wall mesh
+    (STL, triangle order = the wear files' tri) for the life map's VTK field.
     """
     if mass_flow is not None and not (mass_flow > 0 and math.isfinite(mass_flow)):
         raise PostError(f"particle mass flow = {mass_flow} kg/s must be positive")
@@ -306,7 +337,7 @@ def post_files(wear_files, bend_json, out_dir, skip_empty_windows=False,
         try:
             summary["wall_life"] = write_wall_life(wear, subs, bend, out_dir, wall_thickness,
                                                    allowed_loss, patch_radius, life_mass_scale,
-                                                   calibrated)
+                                                   calibrated, wall_stl)
         except PostError as e:
             # The post stage asks for a life on every run; a run that cannot give one (no wear,
             # unequal sub-windows) says why instead of failing the stage's other outputs.
@@ -321,6 +352,9 @@ def post_case(case_dir, wear_files=None, bend_json=None, out_dir=None, **options
     case_dir = str(case_dir)
     if not os.path.isdir(case_dir):
         raise PostError(f"{case_dir}: not a case directory")
+    stl = os.path.join(case_dir, CASE_WALL_STL)
+    if "wall_stl" not in options and not wear_files and os.path.isfile(stl):
+        options["wall_stl"] = stl
     return post_files(wear_files or case_wear_files(case_dir),
                       bend_json or os.path.join(case_dir, CASE_BEND),
                       out_dir or os.path.join(case_dir, CASE_POST),
@@ -408,6 +442,9 @@ def main(argv=None):
                         "(default %(default)s)")
     p.add_argument("--life-mass-scale", type=float, default=1.0, metavar="S",
                    help="particle mass flow the life is wanted at over the run's (default 1)")
+    p.add_argument("--wall-stl", metavar="STL", default=None,
+                   help="wall mesh (ASCII STL, the wear files' triangle order) for the life "
+                        "map's VTK field wall_life.vtk (default for a case: geometry/wall.stl)")
     p.add_argument("--calibrated", action="store_true",
                    help="the run's flow pressure p is calibrated: an absolute life (otherwise "
                         "it is labelled relative)")
@@ -421,6 +458,8 @@ def main(argv=None):
                 mass_flow=a.mass_flow, wall_thickness=a.wall_thickness,
                 allowed_loss=a.allowed_loss, patch_radius=a.patch_radius,
                 life_mass_scale=a.life_mass_scale, calibrated=a.calibrated)
+    if a.wall_stl:
+        opts["wall_stl"] = a.wall_stl
     try:
         if len(a.inputs) == 1 and os.path.isdir(a.inputs[0]):
             s = post_case(a.inputs[0], bend_json=a.bend, out_dir=a.out, **opts)

@@ -26,6 +26,9 @@ from .report_figures import (SCALE_NOTE, Figure, extrados_figure, map_figure, pa
                              tracks_figure)
 from .report_findings import SIGMA, decide
 from .report_findings import compare as compare_values
+from .report_life import life_maps_figure, life_section_lines, run_life
+from .report_radius import (RADIUS, S_BIN_D, finding4, radius_figure, radius_runs,
+                            radius_table_lines, s_curve)
 from .report_run import gas_timing, load_run
 from .report_study import SIZE, VELOCITY, load_study
 from .report_zones import ZONES_DEG
@@ -73,8 +76,9 @@ def optional(fn, name, title, *args):
         return Figure(name, title, note=f"not drawn: {e}")
 
 
-def figures(study, data, out):
+def figures(study, data, out, lives=None, curves=None):
     figs = []
+    lives = lives or {}
     for sw in study.sweeps:
         rds = sorted((data[n] for n in sw.runs if n in data and data[n].has_wear),
                      key=lambda d: getattr(d.run, sw.vary))
@@ -94,8 +98,15 @@ def figures(study, data, out):
                                       "gas velocity (m/s)"))
             t11, n11 = f"mean particle speed per 3-deg sector, {title}", f"fig11_sector_speed{sfx}"
             figs.append(optional(sector_speed_figure, n11, t11, out, n11, t11, rds, sw.vary))
+        elif sw.vary == RADIUS:
+            figs.append(extrados_figure(out, f"radius_extrados{sfx}", ext, rds, sw.vary))
+            t_s = f"extrados wear rate vs bend angle and vs distance s/D, {title}"
+            figs.append(radius_figure(out, f"radius_extrados_s_over_d{sfx}", t_s, rds, curves))
+            figs.append(totals_figure(out, f"radius_total_wear{sfx}", tot, rds, sw.vary, "R/D"))
         else:
             figs.append(extrados_figure(out, f"sweep_{sw.name}_extrados", ext, rds, sw.vary))
+        figs.append(life_maps_figure(out, f"wall_life_maps_{sw.name}",
+                                     f"wall life maps, {title}", rds, lives))
         n10, t10 = f"fig10_impact_spectra_{sw.name}", f"impact spectra per zone, {title}"
         figs.append(optional(spectra_figure, n10, t10, out, n10, t10, rds))
     base = data.get(study.base_run)
@@ -239,7 +250,27 @@ def run_table_lines(data):
     return L
 
 
-def markdown(study, data, verdicts, figs, gas, out, tables):
+def radius_section_lines(study, data, lives, curves, gas):
+    """The bend-radius comparison: per geometry side by side, and how they are compared."""
+    rds, missing = radius_runs(study, data)
+    if rds is None:
+        return []
+    L = ["## Bend radius: geometries side by side", "",
+         "A degree of bend is a longer stretch of wall at a larger R/D, so wear per angle bin "
+         "and totals compare unlike areas. The geometries are compared by the penetration rate "
+         "(per unit area) against the distance along the extrados in pipe diameters, "
+         "s/D = theta [rad] x (R/D + 1/2) (the extrados line is the circle of radius R + D/2), "
+         f"in bins of {S_BIN_D:g} D for every geometry, and against the bend angle "
+         "(figures radius_extrados*); the hot spot and its life use the same 10 mm patch at "
+         "every R/D. Finding 4 above decides from the hot spot.", ""]
+    if missing:
+        L += [f"Missing runs (no wear data): {', '.join(missing)}.", ""]
+    if rds:
+        L += radius_table_lines(rds, curves, lives, gas, _f) + [""]
+    return L
+
+
+def markdown(study, data, verdicts, figs, gas, out, tables, lives=None, curves=None):
     rel = lambda p: os.path.relpath(p, out)
     uname, ncpu = machine()
     now = datetime.datetime.now(datetime.timezone.utc)
@@ -263,13 +294,19 @@ def markdown(study, data, verdicts, figs, gas, out, tables):
                  f"{_f(r.r_over_d, 'g')} | {_f(r.mass_flow_kg_s, '.4g')} | {r.rate_scale:.4g} | "
                  f"`{os.path.relpath(r.case_dir, study.root)}`"
                  + ("" if d.has_wear else f" ({d.note})") + " |")
-    L += ["", "## Findings of the paper (docs/model.md), decided from the numbers", ""]
+    L += ["", ("## Findings of the paper (docs/model.md), decided from the numbers"
+               if all(v.finding <= 3 for v in verdicts) else
+               "## Findings, decided from the numbers (1-3: the paper's, docs/model.md; 4: "
+               "bend radius)"), ""]
     L += findings_lines(verdicts)
     L += ["", "## Per run: zone peaks, total wear rate, impacts, window, run time", "",
           "Zone peak = the bin of largest extrados rate in the zone (m/s, ± 1 s.e. batch means); "
           "`*` = no prominent peak there (the zone's maximum is a shoulder or slope).", ""]
     L += run_table_lines(data)
     L += ["", f"Table: [{rel(tables[0])}]({rel(tables[0])}).", ""]
+    if lives is not None:
+        L += life_section_lines(data, lives, _f)
+    L += radius_section_lines(study, data, lives or {}, curves or {}, gas)
     if study.checks:
         L += ["## Checks", "", "Scaled to the paper's feed, against the first run of each "
               "check:", ""] + check_lines(study, data) + [""]
@@ -340,6 +377,13 @@ def markdown(study, data, verdicts, figs, gas, out, tables):
           "(s.e. of the sub-windows' zone-peak angles) and not so later at higher velocity "
           "among the others; supported = total strict and both angle rules; partly = total at "
           "least loose or both angle rules; else not supported.",
+          "- F4, bend-radius sweep (erodem's question, not the paper's): trend test "
+          "'decreasing' on the hot spot's penetration rate (5 mm patch, paper's feed, "
+          "batch-means s.e.) against R/D ascending; supported = strict; partly = loose or no "
+          "s.e.; else not supported. The extrados peak in equal s/D bins and the total are "
+          "shown with their own trend tests but do not decide.",
+          "- Wall life: refused (no number) when the hot spot's relative s.e. exceeds 0.2; "
+          "lives are relative unless the flow pressure is calibrated (never in a study here).",
           "- Trend test: strict = every successive difference the claimed way and first-to-last "
           "significant; loose = none significantly against and first-to-last significant; "
           "no s.e. = every difference the claimed way but a run without standard error "
@@ -357,14 +401,20 @@ def make_report(study_dir, out=None, bin_deg=binning.DEFAULT_BIN_DEG,
     out = os.path.abspath(out or os.path.join(study.root, REPORT_DIR))
     os.makedirs(out, exist_ok=True)
     data = {n: load_run(r, bin_deg, band_deg) for n, r in study.runs.items()}
+    lives = {n: run_life(d) for n, d in data.items()}
     verdicts = decide(study, data)
-    figs, gas = figures(study, data, out)
+    curves = {}
+    rds, _ = radius_runs(study, data)
+    if rds is not None:
+        curves = {d.run.name: s_curve(d, band_deg) for d in rds}
+        verdicts.append(finding4(study, data, lives, curves))
+    figs, gas = figures(study, data, out, lives, curves)
     tables = write_tables(study, data, out)
     with open(os.path.join(out, "findings.json"), "w", encoding="utf-8") as f:
         json.dump([{"finding": v.finding, "verdict": v.verdict, "claim": v.claim,
                     "reasons": v.reasons, "per_run": v.per_run} for v in verdicts], f, indent=2)
         f.write("\n")
-    return markdown(study, data, verdicts, figs, gas, out, tables), verdicts
+    return markdown(study, data, verdicts, figs, gas, out, tables, lives, curves), verdicts
 
 
 def main(argv=None):

@@ -44,6 +44,8 @@ def label(rd, vary=None):
         return f"{r.diameter_m * 1e6:g} um"
     if vary == VELOCITY:
         return f"{r.gas_velocity_m_s:g} m/s"
+    if vary == "r_over_d":
+        return f"R/D {r.r_over_d:g}"
     return r.name
 
 

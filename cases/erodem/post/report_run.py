@@ -84,6 +84,8 @@ class RunData:
     impacts: float = math.nan
     zones: list = field(default_factory=list)        # ZoneStat (scaled)
     half: dict = None                # convergence numbers, or None when impossible
+    wear: object = None              # wearfile.Wear over the whole window (unscaled)
+    subs: list = field(default_factory=list)         # its sub-windows (unscaled)
     timing: Timing = field(default_factory=Timing)
 
     @property
@@ -224,6 +226,7 @@ def load_run(run, bin_deg=binning.DEFAULT_BIN_DEG, band_deg=binning.DEFAULT_BAND
 
     total, subs, prof, sub_profs, zones = analyse([w for _, ws in sets for w in ws])
     rd.has_wear, rd.bend, rd.prof, rd.sub_profs, rd.zones = True, bend, prof, sub_profs, zones
+    rd.wear, rd.subs = total, subs
     rd.window_s, rd.window_start_s, rd.n_sub = total.duration, total.window_start, max(1, len(subs))
     rd.total = prof.total_volume_rate * s
     rd.total_sem = prof.total_volume_rate_sem * s

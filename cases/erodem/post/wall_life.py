@@ -30,6 +30,9 @@ DEFAULT_ALLOWED_LOSS = 0.5        # fraction of the thickness
 DEFAULT_CONFIDENCE = 0.95         # one-sided
 DEFAULT_MAX_REL_SE = 0.2          # hot-spot rate's relative standard error above which no life
 DEFAULT_REPLICATES = 400
+# Patch radii of the patch-size sweep (m): from about one 4 mm facet to a 40 mm disc (~ the pipe
+# diameter), so the report shows how far the shortest life depends on the averaging patch.
+PATCH_RADII_M = (2.5e-3, 5e-3, 10e-3, 20e-3)
 
 
 @dataclass
@@ -44,6 +47,7 @@ class WallLife:
     refused: str                  # empty, or why no life is given
     calibrated: bool              # True only with a calibrated flow pressure
     patch_life_s: np.ndarray = field(repr=False, default=None)  # life of every patch, s
+    patch_rate_m_s: np.ndarray = field(repr=False, default=None)  # its rate (wanted mass flow)
     settings: dict = field(default_factory=dict)
 
 
@@ -118,7 +122,7 @@ def wall_life(centroid, area, W_batches, batch_duration_s, thickness_m, *,
     if not np.any(rate > 0):
         return WallLife(np.nan, np.nan, -1, 0.0, np.nan, 0.0,
                         "no wear recorded (every patch's rate is 0): no life to estimate",
-                        calibrated, np.full(len(area), np.inf), settings)
+                        calibrated, np.full(len(area), np.inf), rate, settings)
     with np.errstate(divide="ignore"):
         life = np.where(rate > 0, allowed / np.where(rate > 0, rate, 1.0), np.inf)
     hot = int(np.argmin(life))
@@ -133,6 +137,7 @@ def wall_life(centroid, area, W_batches, batch_duration_s, thickness_m, *,
         per_batch = batch_sums[:, hot]
         mean = per_batch.mean()
         rel_se = float(per_batch.std(ddof=1) / np.sqrt(B) / mean) if mean > 0 else np.inf
+    if B >= 2 and replicates > 0:
         # Bootstrap over batches, the hot spot re-selected in each replicate: a replicate's
         # patch volumes are the batch sums weighted by how often each batch was drawn.
         rng = np.random.default_rng(seed)
@@ -147,7 +152,7 @@ def wall_life(centroid, area, W_batches, batch_duration_s, thickness_m, *,
                    else "one batch: no standard error, so no life (give the run sub-windows)")
     return WallLife(float(life[hot]) if not refused else np.nan,
                     lower if not refused else np.nan, hot, float(rate[hot]), rel_se, hot_imp,
-                    refused, calibrated, life, settings)
+                    refused, calibrated, life, rate, settings)
 
 
 def life_against_patch_size(centroid, area, W_batches, batch_duration_s, thickness_m, radii_m,
