@@ -84,8 +84,8 @@ class SOverD(unittest.TestCase):
         self.assertAlmostEqual(float(extrados_s_over_d(180.0, 1.5)), 2 * math.pi, places=12)
         self.assertAlmostEqual(float(extrados_s_over_d(90.0, 3.25)), 3.75 * math.pi / 2,
                                places=12)
-        self.assertAlmostEqual(float(extrados_s_over_d(180.0, 3.25) / extrados_s_over_d(180.0, 1.5)),
-                               1.875, places=12)
+        ratio = extrados_s_over_d(180.0, 3.25) / extrados_s_over_d(180.0, 1.5)
+        self.assertAlmostEqual(float(ratio), 1.875, places=12)   # 3.75 / 2
         self.assertAlmostEqual(float(theta_of_s(5.8905, 3.25)), 90.0, places=3)
 
     def test_agrees_with_the_bend_geometry(self):
@@ -149,7 +149,8 @@ class RadiusStudy(unittest.TestCase):
             rows_t = [i for i, (r, ax) in enumerate(zip(t["run"], t["axis"]))
                       if r == name and ax == "theta_deg"]
             th, rt = t["mid"][rows_t], t["rate_m_s"][rows_t]
-            centre = float(np.sum(th * rt) / np.sum(rt))
+            hot = rt > 0.5 * h                     # the plateau's bins (background: 0.3 % of h)
+            centre = 0.5 * float(th[hot].min() + th[hot].max())
             self.assertLess(abs(centre - math.degrees(S0 / (rod + 0.5))), 3.0, name)
 
     def test_life_is_the_hand_value_at_the_hot_spot(self):

@@ -6,7 +6,8 @@ angle), wear_legs.csv, wear_along_pipe.png, wall_map.csv/.png, peaks.csv, summar
 with the case's particle mass flow, the penetration per mass of sand (m/kg: rate / mass flow,
 wear_per_mass_vs_angle.png), the measure of the elbow validation that does not depend on how
 much sand a run feeds; and the remaining wall life at [wall] thickness and allowed_loss
-(post/wall_life.json/.csv; relative, the flow pressure being uncalibrated).
+(post/wall_life.json/.csv; relative, the flow pressure being uncalibrated) with the wall
+coloured by life (post/wall_life_map.png, and post/wall_life.vtk on geometry/wall.stl).
 """
 import os
 
@@ -28,5 +29,8 @@ def run(case_dir, v, options, printer):
     out = os.path.join(case_dir, "post")
     printer(f"  extrados wear curve: {os.path.join(out, 'wear_vs_angle.png')}")
     printer(f"  wall map:            {os.path.join(out, 'wall_map.png')}")
+    for kind, name in sorted((s.get("wall_life") or {}).get("map", {}).items()):
+        if kind in ("png", "vtk"):
+            printer(f"  wall life map ({kind}): {os.path.join(out, name)}")
     return {"stage": "post", "out": "post", "total_wear_rate_m3_s": s["total_wear_rate_m3_s"],
             "peaks": s["peaks"]}

@@ -27,7 +27,8 @@ from . import binning, peaks as peakmod, plotting
 from .errors import InputError, PostError
 from .vtkdump import KINDS as VTK_KINDS, read_vtk_dump
 from .life_map import write_life_map
-from .wall_life import DEFAULT_ALLOWED_LOSS, DEFAULT_PATCH_RADIUS_M, PATCH_RADII_M, wall_life
+from .wall_life import (DEFAULT_ALLOWED_LOSS, DEFAULT_PATCH_RADIUS_M, PATCH_RADII_M, patches_for,
+                        wall_life)
 from .wearfile import read_run
 
 CASE_BEND = os.path.join("geometry", "bend.json")
@@ -227,15 +228,17 @@ def write_wall_life(wear, subs, bend, out_dir, thickness_m, allowed_loss=DEFAULT
     W = np.array([b.W for b in batches])
     kw = dict(allowed_loss=allowed_loss, mass_scale=mass_scale, impacts=wear.impacts,
               calibrated=calibrated)
+    radii = list(patch_radii_m) + ([] if patch_radius_m in patch_radii_m else [patch_radius_m])
+    patch = dict(zip(radii, patches_for(wear.centroid, radii)))
     res = wall_life(wear.centroid, wear.area, W, float(durations.mean()), thickness_m,
-                    patch_radius_m=patch_radius_m, **kw)
+                    patch_radius_m=patch_radius_m, patch=patch[patch_radius_m], **kw)
     kind = ("absolute (calibrated flow pressure)" if calibrated else
             "relative (uncalibrated: SIEM scales with 1/p, p assumed)")
     sweep = []
     for r in patch_radii_m:
         o = res if r == patch_radius_m else wall_life(
             wear.centroid, wear.area, W, float(durations.mean()), thickness_m, patch_radius_m=r,
-            replicates=0, **kw)
+            replicates=0, patch=patch[r], **kw)
         sweep.append({"patch_radius_m": r, "life_s": _num(o.life_s),
                       "hot_rate_m_s": _num(o.hot_rate_m_s), "hot_rel_se": _num(o.hot_rel_se),
                       "refused": o.refused})

@@ -19,7 +19,7 @@ import numpy as np
 from .errors import PostError
 from .post import hot_spot_place
 from .wall_life import (DEFAULT_ALLOWED_LOSS, DEFAULT_MAX_REL_SE, DEFAULT_PATCH_RADIUS_M,
-                        PATCH_RADII_M, wall_life)
+                        PATCH_RADII_M, patches_for, wall_life)
 
 try:
     import tomllib
@@ -77,9 +77,11 @@ def run_life(rd, radii_m=PATCH_RADII_M):
     thickness, loss, source = wall_settings(rd.run.case_dir)
     W = np.array([b.W for b in batches])
     kw = dict(allowed_loss=loss, mass_scale=rd.scale, impacts=rd.wear.impacts)
+    radii = list(radii_m) + ([] if DEFAULT_PATCH_RADIUS_M in radii_m else [DEFAULT_PATCH_RADIUS_M])
+    patch = dict(zip(radii, patches_for(rd.wear.centroid, radii)))
     life = lambda r, **more: wall_life(rd.wear.centroid, rd.wear.area, W,
                                        float(durations.mean()), thickness, patch_radius_m=r,
-                                       **kw, **more)
+                                       patch=patch[r], **kw, **more)
     res = life(DEFAULT_PATCH_RADIUS_M)
     sweep = [(r, res if r == DEFAULT_PATCH_RADIUS_M else life(r, replicates=0)) for r in radii_m]
     return RunLife(res, hot_spot_place(rd.bend, rd.wear, res.hot_spot), thickness, loss, source,

@@ -66,17 +66,26 @@ def _check(thickness_m, allowed_loss, patch_radius_m, confidence):
 def patches(centroid, radius_m, chunk=256):
     """For every triangle the indices of the triangles within radius_m of its centroid, as
     (flat index array, start offsets) for np.add.reduceat."""
+    return patches_for(centroid, [radius_m], chunk)[0]
+
+
+def patches_for(centroid, radii_m, chunk=256):
+    """patches() for several radii from one pass over the pairwise distances: [(flat, offsets)]
+    in the order of radii_m. Every patch holds its own triangle (distance 0), so no segment of
+    np.add.reduceat is empty."""
     c = np.asarray(centroid, dtype=float)
-    members, offsets, start = [], [], 0
-    r2 = radius_m * radius_m
+    flats, counts = [[] for _ in radii_m], [[] for _ in radii_m]
     for lo in range(0, len(c), chunk):
         d2 = ((c[lo:lo + chunk, None, :] - c[None, :, :]) ** 2).sum(axis=2)
-        for row in d2:
-            idx = np.flatnonzero(row <= r2)
-            members.append(idx)
-            offsets.append(start)
-            start += len(idx)
-    return np.concatenate(members), np.asarray(offsets)
+        for k, r in enumerate(radii_m):
+            i, j = np.nonzero(d2 <= r * r)        # row-major: grouped by triangle, in order
+            flats[k].append(j)
+            counts[k].append(np.bincount(i, minlength=len(d2)))
+    out = []
+    for f, n in zip(flats, counts):
+        n = np.concatenate(n)
+        out.append((np.concatenate(f), np.concatenate([[0], np.cumsum(n)[:-1]])))
+    return out
 
 
 def patch_rates(W, area, duration_s, flat, offsets):
@@ -88,13 +97,14 @@ def patch_rates(W, area, duration_s, flat, offsets):
 def wall_life(centroid, area, W_batches, batch_duration_s, thickness_m, *,
               allowed_loss=DEFAULT_ALLOWED_LOSS, patch_radius_m=DEFAULT_PATCH_RADIUS_M,
               mass_scale=1.0, impacts=None, calibrated=False, confidence=DEFAULT_CONFIDENCE,
-              max_rel_se=DEFAULT_MAX_REL_SE, replicates=DEFAULT_REPLICATES, seed=1):
+              max_rel_se=DEFAULT_MAX_REL_SE, replicates=DEFAULT_REPLICATES, seed=1, patch=None):
     """Shortest remaining life of the wall.
 
     centroid (N x 3, m) and area (N, m2) of the wall triangles; W_batches (B x N, m3): the
     removed volume of each triangle in each of B equal, disjoint sub-windows of batch_duration_s;
     mass_scale: wanted particle mass flow / the run's (rate_scale of a capped feed times the user's
-    flow over the paper's); impacts (N): impacts per triangle over the window, for the report.
+    flow over the paper's); impacts (N): impacts per triangle over the window, for the report;
+    patch: (flat, offsets) of patches_for at patch_radius_m, when already computed.
     """
     _check(thickness_m, allowed_loss, patch_radius_m, confidence)
     W = np.atleast_2d(np.asarray(W_batches, dtype=float))
@@ -108,7 +118,7 @@ def wall_life(centroid, area, W_batches, batch_duration_s, thickness_m, *,
     if not (mass_scale > 0):
         raise PostError(f"wall life: mass scale = {mass_scale!r} must be > 0")
     B = W.shape[0]
-    flat, offsets = patches(centroid, patch_radius_m)
+    flat, offsets = patch if patch is not None else patches(centroid, patch_radius_m)
     allowed = allowed_loss * thickness_m
     # Removed volume of every patch in every batch (B x patches), and the patches' areas: all
     # that the life, the batch-means s.e. and the bootstrap need.
