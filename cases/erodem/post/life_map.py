@@ -10,8 +10,8 @@ binary, one cell per triangle, with the cell fields
 Binary, because NaN has no portable ASCII spelling in the legacy format.
 
 PNG: the wall unrolled as in wear_along_pipe.png: inlet leg | bend | outlet leg against the
-circumferential angle, every triangle a dot coloured by its patch life on a log scale, the hot
-spot marked.
+circumferential angle, coloured by the triangles' patch lives on a log scale (filled between
+their centroids), grey where there is no wear, the hot spot marked.
 """
 
 import os
@@ -89,6 +89,26 @@ def unrolled(bend, centroid):
     return loc.part, x, loc.circumferential_angle_deg
 
 
+def _fill(ax, x, y, life, norm):
+    """Colour the unrolled wall between the triangle centroids: a Delaunay triangulation of the
+    centroids (x scaled to the y range first: Delaunay is not scale-free), each of its triangles
+    the geometric mean of its corners' lives; a triangle with a corner without wear is left out,
+    so the grey axes background shows where there is no wear."""
+    from matplotlib.tri import Triangulation
+    ax.set_facecolor("0.8")
+    if len(x) < 3:
+        return None
+    span = np.ptp(x) or 1.0
+    tri = Triangulation((x - x.min()) / span * 360.0, y).triangles
+    corners = life[tri]
+    ok = np.all(np.isfinite(corners) & (corners > 0), axis=1)
+    if not np.any(ok):
+        return None
+    face = np.exp(np.mean(np.log(np.where(ok[:, None], corners, 1.0)), axis=1))
+    t = Triangulation(x, y, triangles=tri[ok])
+    return ax.tripcolor(t, facecolors=face[ok], norm=norm, cmap="viridis", edgecolors="none")
+
+
 def plot_life_map(bend, centroid, life_s, hot_spot, path, title="", label="patch life (s)"):
     """Unrolled wall, colour = patch life on a log scale (grey dots: no wear)."""
     import matplotlib
@@ -109,12 +129,7 @@ def plot_life_map(bend, centroid, life_s, hot_spot, path, title="", label="patch
                           (axes[1], BEND, "bend angle theta (deg)"),
                           (axes[2], OUTLET, "outlet leg: after bend end (m)")):
         m = part == which
-        ax.scatter(x[m & ~ok], phi[m & ~ok], s=2, c="0.8", marker="s", lw=0)
-        # shortest lives drawn last, so they are not hidden under long ones
-        k = np.flatnonzero(m & ok)
-        k = k[np.argsort(-life[k])]
-        sc = ax.scatter(x[k], phi[k], s=3, c=life[k], norm=norm, cmap="viridis", marker="s",
-                        lw=0)
+        sc = _fill(ax, x[m], phi[m], np.where(ok, life, np.nan)[m], norm) or sc
         if hot_spot >= 0 and part[hot_spot] == which:
             ax.plot(x[hot_spot], phi[hot_spot], "x", color="red", ms=10, mew=2,
                     label="hot spot (shortest life)")
@@ -127,6 +142,7 @@ def plot_life_map(bend, centroid, life_s, hot_spot, path, title="", label="patch
     axes[0].set_yticklabels(["-180\nintrados", "-90", "0\nextrados", "90", "180\nintrados"],
                             fontsize=8)
     axes[0].set_ylabel("circumferential angle phi (deg)")
+    sc = sc or matplotlib.cm.ScalarMappable(norm=norm, cmap="viridis")
     cb = fig.colorbar(sc, ax=axes.tolist(), pad=0.01)
     cb.set_label(label + ", log scale")
     fig.suptitle(title or "remaining wall life per patch (grey: no wear)", fontsize=10)
@@ -167,12 +183,7 @@ def plot_life_panels(panels, bend_angle_deg, path, title="", label="patch life (
                              squeeze=False)
     sc = None
     for ax, (lbl, theta, phi, life, hot) in zip(axes[:, 0], panels):
-        ok = np.isfinite(life) & (life > 0)
-        ax.scatter(theta[~ok], phi[~ok], s=2, c="0.8", marker="s", lw=0)
-        k = np.flatnonzero(ok)
-        k = k[np.argsort(-life[k])]
-        sc = ax.scatter(theta[k], phi[k], s=3, c=life[k], norm=norm, cmap="viridis", marker="s",
-                        lw=0)
+        sc = _fill(ax, theta, phi, life, norm) or sc
         if hot >= 0:
             ax.plot(theta[hot], phi[hot], "x", color="red", ms=9, mew=2)
         ax.set_xlim(0.0, bend_angle_deg)
@@ -182,6 +193,7 @@ def plot_life_panels(panels, bend_angle_deg, path, title="", label="patch life (
         ax.set_ylabel("phi (deg)", fontsize=9)
         ax.set_title(lbl, fontsize=9, loc="left")
     axes[-1, 0].set_xlabel("bend angle theta (deg), 0 = bend inlet")
+    sc = sc or matplotlib.cm.ScalarMappable(norm=norm, cmap="viridis")
     cb = fig.colorbar(sc, ax=axes[:, 0].tolist(), pad=0.02)
     cb.set_label(label + ", log scale")
     fig.suptitle(title or "remaining wall life per patch (x: hot spot; grey: no wear)",
