@@ -12,6 +12,7 @@ wall_life.PATCH_RADII_M shows how much the answer depends on the averaging patch
 
 import math
 import os
+import tomllib
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -21,10 +22,6 @@ from .post import hot_spot_place
 from .wall_life import (DEFAULT_ALLOWED_LOSS, DEFAULT_MAX_REL_SE, DEFAULT_PATCH_RADIUS_M,
                         PATCH_RADII_M, patches_for, wall_life)
 
-try:
-    import tomllib
-except ModuleNotFoundError:      # Python < 3.11: Debian's python3-toml
-    import toml as tomllib
 
 DEFAULT_THICKNESS_M = 3e-3       # the case tool's [wall] thickness default
 ASSUMES = ("a constant wear rate (the wall's shape does not change as it wears) and the same "
@@ -42,11 +39,12 @@ class RunLife:
     allowed_loss: float
     source: str                  # where thickness and allowed loss came from
     sweep: list = field(default_factory=list)    # [(patch radius m, WallLife)]
+    note: str = ""               # why there is no life at all (res None), e.g. unequal windows
 
     @property
     def hot_rate_sem(self):
         r = self.res
-        return r.hot_rate_m_s * r.hot_rel_se if math.isfinite(r.hot_rel_se) else math.nan
+        return r.hot_rate_m_s * r.hot_rel_se if r and math.isfinite(r.hot_rel_se) else math.nan
 
 
 def wall_settings(case_dir):
@@ -66,15 +64,17 @@ def wall_settings(case_dir):
 
 
 def run_life(rd, radii_m=PATCH_RADII_M):
-    """RunLife of a RunData with wear, or None when the run has no wear data."""
+    """RunLife of a RunData with wear, or None when the run has no wear data; a run whose life
+    cannot be computed (sub-windows of unequal length) gets res None and the reason."""
     if not rd.has_wear:
         return None
+    thickness, loss, source = wall_settings(rd.run.case_dir)
     batches = rd.subs if rd.subs else [rd.wear]
     durations = np.array([b.duration for b in batches])
     if np.ptp(durations) > 1e-3 * durations.max():
-        raise PostError(f"run '{rd.run.name}': wall life needs sub-windows of equal length "
-                        f"({durations.min():.6g} to {durations.max():.6g} s)")
-    thickness, loss, source = wall_settings(rd.run.case_dir)
+        return RunLife(None, {}, thickness, loss, source,
+                       note=f"sub-windows of unequal length ({durations.min():.6g} to "
+                            f"{durations.max():.6g} s)")
     W = np.array([b.W for b in batches])
     kw = dict(allowed_loss=loss, mass_scale=rd.scale, impacts=rd.wear.impacts)
     radii = list(radii_m) + ([] if DEFAULT_PATCH_RADIUS_M in radii_m else [DEFAULT_PATCH_RADIUS_M])
@@ -110,8 +110,9 @@ def life_table_lines(data, lives, fmt):
          "|" + "---|" * (8 + len(radii))]
     for name, d in data.items():
         lv = lives.get(name)
-        if lv is None:
-            L.append(f"| {name} | | no wear data | | | | | |" + " |" * len(radii))
+        if lv is None or lv.res is None:
+            why = "no wear data" if lv is None else f"none: {lv.note}"
+            L.append(f"| {name} | | {why} | | | | | |" + " |" * len(radii))
             continue
         r = lv.res
         life = (f"{fmt(hours(r.life_s), '.3g')}" if not r.refused else f"none: {r.refused}")
@@ -153,7 +154,7 @@ def life_maps_figure(out, name, title, rds, lives):
     from .life_map import plot_life_panels
     from .post import write_csv
     from .report_figures import Figure
-    rds = [d for d in rds if lives.get(d.run.name) is not None]
+    rds = [d for d in rds if getattr(lives.get(d.run.name), "res", None) is not None]
     if not rds:
         return Figure(name, title, note="no run with wear data")
     panels, cols = [], [[] for _ in range(5)]

@@ -118,6 +118,10 @@ def finding4(study, data, lives, curves):
         return Verdict(FINDING, claim, NOT_DECIDED, ["missing runs: fewer than 2 geometries"])
     xs = [r_over_d_of(d) for d in rds]
     lv = [lives[d.run.name] for d in rds]
+    no_life = [d.run.name for d, x in zip(rds, lv) if x is None or x.res is None]
+    if no_life:
+        return Verdict(FINDING, claim, NOT_DECIDED,
+                       [f"missing runs: no wall life for {', '.join(no_life)}"])
     hot = [x.res.hot_rate_m_s for x in lv]
     hot_se = [x.hot_rate_sem for x in lv]
     st, tx = trend(xs, hot, hot_se, -1)
@@ -182,12 +186,15 @@ def radius_table_lines(rds, curves, lives, gas, fmt):
     for d in rds:
         c, lv = curves[d.run.name], lives[d.run.name]
         s, th, pk, pse = c.peak()
-        life = fmt(hours(lv.res.life_s), ".3g") if not lv.res.refused else "none (refused)"
+        res = lv.res if lv is not None and lv.res is not None else None
+        life = ("n/a" if res is None else
+                fmt(hours(res.life_s), ".3g") if not res.refused else "none (refused)")
+        hot = _pm(res.hot_rate_m_s, lv.hot_rate_sem) if res is not None else "n/a"
         g = gas.get(d.run.gas, {})
         L.append(f"| {c.r_over_d:g} | {d.run.name} | {c.edges[-1]:.2f} | {_pm(pk, pse)} | "
                  f"{s:.2f} ({th:.0f} deg) | {_pm(d.total, d.total_sem)} | "
                  f"{fmt(d.prof.bend_volume_rate * d.scale, '.3g')} | "
-                 f"{_pm(lv.res.hot_rate_m_s, lv.hot_rate_sem)} | {life} | "
+                 f"{hot} | {life} | "
                  f"{fmt(g.get('cfd', math.nan), '.0f')} | {fmt(d.timing.dem_s, '.0f')} x "
                  f"{d.timing.ranks} | {fmt(paper_core_hours(d), '.3g')} |")
     return L
