@@ -156,6 +156,8 @@ def write_life_map(out_dir, bend, wear, res, stl_path=None, title="", label="pat
     if res.hot_spot < 0:
         return paths
     png = os.path.join(out_dir, "wall_life_map.png")
+    if not title and res.refused:
+        title = f"remaining wall life per patch (grey: no wear); no life given: {res.refused}"
     plot_life_map(bend, wear.centroid, res.patch_life_s, res.hot_spot, png, title, label)
     paths["png"] = png
     if stl_path:
