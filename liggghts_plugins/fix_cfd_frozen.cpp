@@ -4,7 +4,11 @@
 // slip u = u_f - v_i and relative rotation Omega = curl u_f / 2 - omega_i:
 //   F_i += F_drag(u) + F_Saffman(u, curl u_f) + F_Magnus(u, Omega) + F_buoyancy(g)
 //   T_i += T_fluid(Omega)
-// (docs/model.md eqs. 11-13 / Schiller-Naumann, 15-19, 20-23, 24, 25-26; functions in coupling/physics).
+// (docs/model.md eqs. 11-13 / Schiller-Naumann / 14, 15-19, 20-23, 24, 25-26; functions in
+// coupling/physics). For a superquadric every force takes the volume-equivalent diameter d_v
+// (its radius is the bounding radius) and the drag is Hoelzer-Sommerfeld's with the sphericities
+// of its shape at the slip's direction in its body frame (coupling/superquadric/drag_shape.h,
+// one DragShape per distinct shape, built on first use).
 // A particle whose centre lies outside the gas mesh sees the no-slip wall state the field library
 // returns there (u_f = 0, curl u_f = 0): it is slowed towards rest, gets no shear lift, and is
 // counted (thermo f_ID[7], per-atom f_ID[13]).
@@ -31,6 +35,7 @@
 #include "physics/drag.h"
 #include "physics/lift.h"
 #include "physics/torque.h"
+#include "superquadric/drag_shape.h"
 #include "update.h"
 
 namespace erodem::plugins {
@@ -73,7 +78,7 @@ const KeywordTable<CfdFrozenOptions>& FixCfdFrozen::keywords() {
           {{"file", {path("PATH")}, "-", "", "field.h5 written by foam2h5", /*required=*/true},
            [](O& o, const Values& v) { o.file = v[0].word; }},
           {{"drag", {choice(drag_choices())}, "-", "difelice",
-            "drag law (Di Felice eqs. 11-13 at gas fraction 1)"},
+            "drag law (Di Felice eqs. 11-13 at gas fraction 1; Hoelzer-Sommerfeld eq. 14)"},
            [](O& o, const Values& v) { o.drag = drag_law(v[0].word); }},
           {{"lift", {choice({"saffman_mei", "off"})}, "-", "saffman_mei",
             "shear (Saffman) lift with Mei's correction (eqs. 15-19)"},
@@ -109,12 +114,18 @@ FixCfdFrozen::FixCfdFrozen(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
   } catch (const KeywordError& e) {
     error->all(FLERR, e.what());
   }
-  // The forces here are those of spheres of diameter 2 radius; a superquadric's radius is its
-  // bounding radius, so its drag would be silently wrong until the shape-aware drag exists.
-  if (atom->superquadric_flag)
-    error->all(FLERR, (std::string(kStyle) + ": atom_style superquadric is not supported yet "
-                       "(its forces would be a bounding sphere's); use atom_style sphere")
+  // A superquadric's radius is its bounding radius: its forces take the volume-equivalent
+  // diameter, and of the drag laws only Hoelzer-Sommerfeld knows a shape (the sphere laws on d_v
+  // would silently drop the orientation).
+  superquadric_ = atom->superquadric_flag != 0;
+  if (superquadric_ && options_.drag &&
+      *options_.drag != erodem::physics::DragLaw::HoelzerSommerfeld)
+    error->all(FLERR, (std::string(kStyle) + ": drag " +
+                       erodem::physics::drag_law_name(*options_.drag) +
+                       " is a sphere law; atom_style superquadric needs drag holzer_sommerfeld "
+                       "(or drag off)")
                           .c_str());
+  if (superquadric_) drag_shapes_ = std::make_unique<erodem::superquadric::DragShapeTable>();
   try {
     field_ = erodem::field::FrozenField::load(options_.file);
   } catch (const std::exception& e) {  // FieldError, or bad_alloc on a huge corrupt file
@@ -232,7 +243,11 @@ void FixCfdFrozen::log_settings() const {
       std::string(kStyle) + " " + id + ": " + field_->source() + "; " + gas + "; drag " + drag +
       ", lift " + (options_.lift ? "saffman_mei" : "off") + ", magnus " +
       (options_.magnus ? "oesterle_dinh" : "off") + ", buoyancy " + (options_.buoyancy ? "yes" : "no") +
-      ", torque " + (options_.torque ? "rubinow_keller" : "off") + ", every " +
+      ", torque " + (options_.torque ? "rubinow_keller" : "off") +
+      (superquadric_ ? " (superquadrics: every force on the volume-equivalent diameter, drag "
+                       "with the sphericities at the current orientation)"
+                     : "") +
+      ", every " +
       std::to_string(options_.every) +
       (options_.every > 1 ? " (forces re-evaluated every " + std::to_string(options_.every) +
                                 " steps, held in between)"
@@ -266,18 +281,31 @@ void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s, double* held) {
   const bool outside = field_->sample(xi, h, gas) == erodem::field::Location::Outside;
   hint[i] = static_cast<double>(h);
 
-  const double d = 2.0 * atom->radius[i];
   // Coarse-graining ratio alpha (docs/model.md eqs. 31-34): LIGGGHTS' per-type factor, 1 unless a
   // coarse-graining command set it; the correlations then act on the originals d/alpha.
   const double alpha = force->cg(atom->type[i]);
   const Vec3 slip = gas.U - Vec3{v[i][0], v[i][1], v[i][2]};
+  const erodem::superquadric::DragShape* shape =
+      superquadric_ ? &drag_shapes_->get({atom->shape[i][0], atom->shape[i][1], atom->shape[i][2],
+                                          atom->blockiness[i][0], atom->blockiness[i][1]})
+                    : nullptr;
+  // Sphere: 2 r. Superquadric: the volume-equivalent diameter (docs/fix_cfd_frozen.md).
+  const double d = shape ? shape->equivalent_diameter() : 2.0 * atom->radius[i];
   const bool spin = options_.magnus || options_.torque;
   const Vec3 rotation =
       spin ? 0.5 * gas.vorticity - Vec3{atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]}
            : Vec3{0, 0, 0};
   const Vec3 zero{0.0, 0.0, 0.0};
-  const Vec3 drag =
-      options_.drag ? ph::drag_force(*options_.drag, slip, d, rho_, mu_, alpha) : zero;
+  Vec3 drag = zero;
+  if (options_.drag && shape) {
+    const double* q = atom->quaternion[i];  // body -> world, (w, x, y, z)
+    const erodem::superquadric::Vec3 f = erodem::superquadric::hoelzer_sommerfeld_drag_force(
+        *shape, Eigen::Quaterniond(q[0], q[1], q[2], q[3]), {slip[0], slip[1], slip[2]}, rho_, mu_,
+        alpha);
+    drag = {f[0], f[1], f[2]};
+  } else if (options_.drag) {
+    drag = ph::drag_force(*options_.drag, slip, d, rho_, mu_, alpha);
+  }
   const Vec3 lift =
       options_.lift ? ph::saffman_mei_lift_force(slip, gas.vorticity, d, rho_, mu_, alpha) : zero;
   const Vec3 magnus =

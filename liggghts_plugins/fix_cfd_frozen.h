@@ -1,13 +1,16 @@
 // fix cfd/frozen: one-way gas forces on particles from a frozen (steady) gas field in field.h5.
 //
-//   fix ID group cfd/frozen file FIELD.h5 [drag difelice|schiller_naumann|off]
+//   fix ID group cfd/frozen file FIELD.h5 [drag difelice|schiller_naumann|holzer_sommerfeld|off]
 //       [lift saffman_mei|off] [magnus oesterle_dinh|off] [buoyancy yes|no]
 //       [torque rubinow_keller|off] [rho R] [mu M] [every N]
 //
 // Every step (post_force) each particle of the group gets drag, Saffman-Mei lift, Magnus lift,
 // buoyancy and the fluid torque of the paper (docs/model.md eqs. 11-26), from the gas state
 // interpolated at its centre; with `every N` the gas state and the forces are re-evaluated on
-// steps that are multiples of N and held (per particle, migrating with it) in between. This class only adapts: keywords, particle loop, per-particle state,
+// steps that are multiples of N and held (per particle, migrating with it) in between.
+// Superquadric particles (atom_style superquadric) take drag holzer_sommerfeld with their
+// sphericities at their current orientation and the volume-equivalent diameter for every force.
+// This class only adapts: keywords, particle loop, per-particle state,
 // MPI sums and output; the correlations are coupling/physics, the field is coupling/field.
 // Doc page: docs/fix_cfd_frozen.md.
 #pragma once
@@ -27,6 +30,10 @@ namespace LAMMPS_NS {
 class FixGravity;
 class FixPropertyAtom;
 }  // namespace LAMMPS_NS
+
+namespace erodem::superquadric {
+class DragShapeTable;
+}
 
 namespace erodem::plugins {
 
@@ -82,6 +89,9 @@ class FixCfdFrozen : public LAMMPS_NS::Fix {
   std::unique_ptr<erodem::field::FrozenField> field_;
   double rho_ = 0;  // gas density used [kg/m3]
   double mu_ = 0;   // gas viscosity used [Pa s]
+  bool superquadric_ = false;  // atom_style superquadric: shapes, not spheres of diameter 2 r
+  // Drag descriptors of each distinct superquadric shape met on this rank, built once.
+  std::unique_ptr<erodem::superquadric::DragShapeTable> drag_shapes_;
 
   std::string hint_name_;                             // property/atom holding the location hint
   LAMMPS_NS::FixPropertyAtom* hint_ = nullptr;        // migrates, restarts (LIGGGHTS machinery)

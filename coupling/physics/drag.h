@@ -124,14 +124,16 @@ inline Vec3 hoelzer_sommerfeld_drag_force(const Vec3& slip, double d_v, double r
 }
 
 // --- choice of law by name (one table: parsers list the valid names from it) --------------------
-enum class DragLaw { DiFelice, SchillerNaumann };
+enum class DragLaw { DiFelice, SchillerNaumann, HoelzerSommerfeld };
 
 struct DragLawName {
   const char* name;
   DragLaw law;
 };
+// "holzer_sommerfeld": the name LIGGGHTS/CFDEM users know (ASCII for Hoelzer).
 constexpr DragLawName kDragLawNames[] = {{"difelice", DragLaw::DiFelice},
-                                         {"schiller_naumann", DragLaw::SchillerNaumann}};
+                                         {"schiller_naumann", DragLaw::SchillerNaumann},
+                                         {"holzer_sommerfeld", DragLaw::HoelzerSommerfeld}};
 
 // The name of a law as users type it (kDragLawNames).
 inline const char* drag_law_name(DragLaw law) {
@@ -140,12 +142,15 @@ inline const char* drag_law_name(DragLaw law) {
   return "?";
 }
 
-// Spherical drag force by law (voidage only used by Di Felice).
+// Spherical drag force by law (voidage only used by Di Felice). Hoelzer-Sommerfeld on a sphere:
+// phi = phi_perp = phi_par = 1 exactly, i.e. C_D = 24/Re + 3/sqrt(Re) + 0.42.
 inline Vec3 drag_force(DragLaw law, const Vec3& slip, double d, double rho_f, double mu_f,
                        double alpha = 1.0, double voidage = 1.0) {
   switch (law) {
   case DragLaw::SchillerNaumann:
     return schiller_naumann_drag_force(slip, d, rho_f, mu_f, alpha);
+  case DragLaw::HoelzerSommerfeld:
+    return hoelzer_sommerfeld_drag_force(slip, d, rho_f, mu_f, 1.0, 1.0, 1.0, alpha);
   case DragLaw::DiFelice:
   default:
     return difelice_drag_force(slip, d, rho_f, mu_f, voidage, alpha);

@@ -145,10 +145,27 @@ TEST(HoelzerSommerfeldDrag, SphereForceEqualsStokesTimesCorrection) {
   EXPECT_NEAR(f[1] / (0.125 * kPi * kRhoAir * d * d * u * u), 7.92, 1e-10);
 }
 
+TEST(HoelzerSommerfeldDrag, SphereIs18To23PercentBelowDiFelice) {
+  // The claim of issue 10 that makes the shape study run its sphere with Hoelzer-Sommerfeld too:
+  // at Re 10-300 the sphere curve 24/Re + 3/sqrt(Re) + 0.42 lies 18-23 % below Di Felice's
+  // (0.63 + 4.8/sqrt Re)^2. Hand values: Re = 10: 3.76868 vs 4.61345 (18.3 %); Re = 100: 0.96 vs
+  // 1.2321 (22.1 %); Re = 300: 0.67321 vs 0.82288 (18.2 %).
+  EXPECT_NEAR(1.0 - hoelzer_sommerfeld_cd(10.0, 1, 1, 1) / difelice_cd(10.0), 0.183109, 1e-6);
+  EXPECT_NEAR(1.0 - hoelzer_sommerfeld_cd(100.0, 1, 1, 1) / difelice_cd(100.0), 0.220842, 1e-6);
+  EXPECT_NEAR(1.0 - hoelzer_sommerfeld_cd(300.0, 1, 1, 1) / difelice_cd(300.0), 0.181893, 1e-6);
+  for (double lg = 1.0; lg <= std::log10(300.0) + 1e-12; lg += 0.01) {
+    const double re = std::pow(10.0, lg);
+    const double below = 1.0 - hoelzer_sommerfeld_cd(re, 1, 1, 1) / difelice_cd(re);
+    EXPECT_GE(below, 0.18) << "Re = " << re;
+    EXPECT_LE(below, 0.23) << "Re = " << re;
+  }
+}
+
 TEST(DragLawTable, NamesMapToLawsAndDispatch) {
-  ASSERT_EQ(std::size(kDragLawNames), 2u);
+  ASSERT_EQ(std::size(kDragLawNames), 3u);
   EXPECT_STREQ(kDragLawNames[0].name, "difelice");
   EXPECT_STREQ(kDragLawNames[1].name, "schiller_naumann");
+  EXPECT_STREQ(kDragLawNames[2].name, "holzer_sommerfeld");
   const Vec3 slip{3.0, -1.0, 2.0};
   const Vec3 a = drag_force(DragLaw::SchillerNaumann, slip, 1e-4, kRhoAir, kMuAir);
   const Vec3 b = schiller_naumann_drag_force(slip, 1e-4, kRhoAir, kMuAir);
@@ -159,4 +176,9 @@ TEST(DragLawTable, NamesMapToLawsAndDispatch) {
     EXPECT_EQ(c[i], e[i]);
   }
   EXPECT_NE(a[0], c[0]); // the two laws differ at Re ~ 27
+  // holzer_sommerfeld on a sphere: exactly the sphere curve phi = phi_perp = phi_par = 1.
+  const Vec3 h = drag_force(DragLaw::HoelzerSommerfeld, slip, 1e-4, kRhoAir, kMuAir);
+  const Vec3 k = hoelzer_sommerfeld_drag_force(slip, 1e-4, kRhoAir, kMuAir, 1.0, 1.0, 1.0);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(h[i], k[i]);
+  EXPECT_STREQ(drag_law_name(DragLaw::HoelzerSommerfeld), "holzer_sommerfeld");
 }

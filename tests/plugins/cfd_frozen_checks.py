@@ -342,7 +342,7 @@ def check_errors(args, tmp):
     cases = [
         ("file %s dragg difelice" % good, ["unknown keyword 'dragg'", "valid: file, drag"]),
         ("file %s drag difelic" % good,
-         ["drag 'difelic' unknown; valid: difelice, schiller_naumann, off"]),
+         ["drag 'difelic' unknown; valid: difelice, schiller_naumann, holzer_sommerfeld, off"]),
         ("file %s lift" % good, ["keyword 'lift' needs a value; valid: saffman_mei, off"]),
         ("file %s mu -1.8e-5" % good, ["mu '-1.8e-5' invalid; must be a number > 0 [Pa s]"]),
         ("file %s drag off drag difelice" % good, ["keyword 'drag' given twice"]),
