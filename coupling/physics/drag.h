@@ -68,18 +68,33 @@ constexpr double kHoelzerNewton = 0.42;
 constexpr double kHoelzerNewtonExponent = 0.4;
 constexpr double kHoelzerNewtonShapePower = 0.2;
 
+// The factors of eq. 14 that depend on the sphericity phi alone: constant for a particle shape,
+// so a caller holding a shape computes them once and spares three pow calls per evaluation.
+struct HoelzerSommerfeldShapeTerms {
+  double viscous;       // 16 / sqrt(phi)
+  double intermediate;  // 3 / phi^0.75
+  double newton;        // 0.42 10^(0.4 (-log10 phi)^0.2)
+};
+
+inline HoelzerSommerfeldShapeTerms hoelzer_sommerfeld_shape_terms(double phi) {
+  return {kHoelzerSphericity / std::sqrt(phi), kHoelzerIntermediate / std::pow(phi, 0.75),
+          kHoelzerNewton *
+              std::pow(10.0, kHoelzerNewtonExponent * std::pow(std::fmax(0.0, -std::log10(phi)),
+                                                               kHoelzerNewtonShapePower))}; // phi <= 1
+}
+
 // Eq. 14 (Hoelzer & Sommerfeld 2008): C_D(Re, phi, phi_perp, phi_par), published form.
 // C_D = 8/(Re sqrt phi_par) + 16/(Re sqrt phi) + 3/(sqrt(Re) phi^0.75)
 //       + 0.42 10^(0.4 (-log10 phi)^0.2) / phi_perp   (the paper prints phi_perp in the first term)
 // Re on the volume-equivalent diameter; phi sphericity, phi_perp crosswise, phi_par lengthwise.
+inline double hoelzer_sommerfeld_cd(double re, const HoelzerSommerfeldShapeTerms& shape,
+                                    double phi_perp, double phi_par) {
+  return kHoelzerLengthwise / (re * std::sqrt(phi_par)) + shape.viscous / re +
+         shape.intermediate / std::sqrt(re) + shape.newton / phi_perp;
+}
+
 inline double hoelzer_sommerfeld_cd(double re, double phi, double phi_perp, double phi_par) {
-  const double newton =
-      kHoelzerNewton *
-      std::pow(10.0, kHoelzerNewtonExponent * std::pow(std::fmax(0.0, -std::log10(phi)),
-                                                       kHoelzerNewtonShapePower)); // phi <= 1
-  return kHoelzerLengthwise / (re * std::sqrt(phi_par)) +
-         kHoelzerSphericity / (re * std::sqrt(phi)) +
-         kHoelzerIntermediate / (std::sqrt(re) * std::pow(phi, 0.75)) + newton / phi_perp;
+  return hoelzer_sommerfeld_cd(re, hoelzer_sommerfeld_shape_terms(phi), phi_perp, phi_par);
 }
 
 // --- forces -------------------------------------------------------------------------------------
@@ -113,14 +128,21 @@ inline Vec3 schiller_naumann_drag_force(const Vec3& slip, double d, double rho_f
 // Eq. 14 drag force on a non-spherical particle; d_v volume-equivalent diameter, C_D referred to
 // the volume-equivalent sphere's cross-section pi d_v^2/4 (as Hoelzer & Sommerfeld define it).
 inline Vec3 hoelzer_sommerfeld_drag_force(const Vec3& slip, double d_v, double rho_f, double mu_f,
-                                          double phi, double phi_perp, double phi_par,
-                                          double alpha = 1.0) {
+                                          const HoelzerSommerfeldShapeTerms& shape,
+                                          double phi_perp, double phi_par, double alpha = 1.0) {
   const double u = norm(slip);
   if (u == 0.0) return {0.0, 0.0, 0.0};
   const double d_o = cg_original_diameter(d_v, alpha);
   const double re = particle_reynolds(rho_f, u, d_o, mu_f);
-  const double cd = hoelzer_sommerfeld_cd(re, phi, phi_perp, phi_par);
+  const double cd = hoelzer_sommerfeld_cd(re, shape, phi_perp, phi_par);
   return cg_force_scale(alpha) * drag_from_cd(cd, slip, u, d_o, rho_f);
+}
+
+inline Vec3 hoelzer_sommerfeld_drag_force(const Vec3& slip, double d_v, double rho_f, double mu_f,
+                                          double phi, double phi_perp, double phi_par,
+                                          double alpha = 1.0) {
+  return hoelzer_sommerfeld_drag_force(slip, d_v, rho_f, mu_f, hoelzer_sommerfeld_shape_terms(phi),
+                                       phi_perp, phi_par, alpha);
 }
 
 // --- choice of law by name (one table: parsers list the valid names from it) --------------------

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "physics/constants.h"
-#include "physics/drag.h"
 #include "physics/shape.h"
 
 namespace erodem::superquadric {
@@ -28,6 +27,7 @@ DragShape::DragShape(const Shape& s) : s_(s) {
     dv_ = 2 * s.a;
     area_ = 4 * kPi * s.a * s.a;
     phi_ = 1;
+    terms_ = physics::hoelzer_sommerfeld_shape_terms(phi_);
     return;
   }
   if (is_ellipsoid(s)) {
@@ -63,6 +63,7 @@ DragShape::DragShape(const Shape& s) : s_(s) {
       }
   }
   phi_ = std::min(1.0, kPi * dv_ * dv_ / area_);
+  terms_ = physics::hoelzer_sommerfeld_shape_terms(phi_);
 }
 
 double DragShape::interpolate(const std::vector<double>& table, const Vec3& u) const {
@@ -127,8 +128,8 @@ Vec3 hoelzer_sommerfeld_drag_force(const DragShape& shape, const Eigen::Quaterni
   if (slip.squaredNorm() == 0.0) return Vec3::Zero();
   const Sphericities s = shape.sphericities(body_to_world.conjugate() * slip);
   const physics::Vec3 f = physics::hoelzer_sommerfeld_drag_force(
-      {slip[0], slip[1], slip[2]}, shape.equivalent_diameter(), rho_f, mu_f, s.phi, s.phi_perp,
-      s.phi_par, alpha);
+      {slip[0], slip[1], slip[2]}, shape.equivalent_diameter(), rho_f, mu_f,
+      shape.hoelzer_sommerfeld_terms(), s.phi_perp, s.phi_par, alpha);
   return {f[0], f[1], f[2]};
 }
 

@@ -20,6 +20,7 @@
 #include <tuple>
 #include <vector>
 
+#include "physics/drag.h"
 #include "superquadric/superquadric.h"
 
 namespace erodem::superquadric {
@@ -39,6 +40,8 @@ class DragShape {
   double surface_area() const { return area_; }
   double equivalent_diameter() const { return dv_; }
   double sphericity() const { return phi_; }
+  // The phi-only factors of eq. 14 (physics/drag.h), computed once with the shape.
+  const physics::HoelzerSommerfeldShapeTerms& hoelzer_sommerfeld_terms() const { return terms_; }
 
   // u: slip direction in the body frame (any length > 0).
   double projected_area(const Vec3& u) const;
@@ -55,6 +58,7 @@ class DragShape {
   Shape s_;
   enum class Kind { Sphere, Ellipsoid, Tabulated } kind_;
   double volume_ = 0, area_ = 0, dv_ = 0, phi_ = 1;
+  physics::HoelzerSommerfeldShapeTerms terms_{};
   static constexpr int kNodes = 25;  // per octant angle
   std::vector<double> shadow_;       // shadow area at (theta_i, phi_j), row-major
   std::vector<double> longitudinal_; // mean shadow normal to (theta_i, phi_j)

@@ -145,6 +145,26 @@ TEST(HoelzerSommerfeldDrag, SphereForceEqualsStokesTimesCorrection) {
   EXPECT_NEAR(f[1] / (0.125 * kPi * kRhoAir * d * d * u * u), 7.92, 1e-10);
 }
 
+TEST(HoelzerSommerfeldDrag, ShapeTermsOnceGiveTheSameCoefficient) {
+  // A shape's phi-only factors, computed once, against the hand values (Python as a calculator) and
+  // the one-call form.
+  const HoelzerSommerfeldShapeTerms t = hoelzer_sommerfeld_shape_terms(0.8);
+  EXPECT_NEAR(t.viscous, 16.0 / std::sqrt(0.8), 1e-13);               // 17.888544
+  EXPECT_NEAR(t.intermediate, 3.0 / std::pow(0.8, 0.75), 1e-13);     // 3.5465310
+  EXPECT_NEAR(t.newton, 0.42 * std::pow(10.0, 0.4 * std::pow(-std::log10(0.8), 0.2)), 1e-13);
+  EXPECT_NEAR(t.newton, 0.7482606, 1e-7);
+  for (double re : {0.3, 7.0, 400.0})
+    EXPECT_NEAR(hoelzer_sommerfeld_cd(re, t, 1.1, 0.7) / hoelzer_sommerfeld_cd(re, 0.8, 1.1, 0.7),
+                1.0, 1e-15);
+  // The sphere's factors are exact, and the Newton term's slope at phi = 1 is infinite:
+  // phi = 0.9999 already moves it by 13 % (issue 10), hence phi = 1 exactly for spheres.
+  const HoelzerSommerfeldShapeTerms sphere = hoelzer_sommerfeld_shape_terms(1.0);
+  EXPECT_EQ(sphere.viscous, 16.0);
+  EXPECT_EQ(sphere.intermediate, 3.0);
+  EXPECT_EQ(sphere.newton, 0.42);
+  EXPECT_NEAR(hoelzer_sommerfeld_shape_terms(0.9999).newton / 0.42, 1.131, 1e-3);
+}
+
 TEST(HoelzerSommerfeldDrag, SphereIs18To23PercentBelowDiFelice) {
   // The claim of issue 10 that makes the shape study run its sphere with Hoelzer-Sommerfeld too:
   // at Re 10-300 the sphere curve 24/Re + 3/sqrt(Re) + 0.42 lies 18-23 % below Di Felice's
