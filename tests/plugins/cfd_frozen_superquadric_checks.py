@@ -29,6 +29,8 @@ LIGGGHTS input, runs erodem and compares with values computed here from the Hoel
   mpi           a spinning triaxial ellipsoid and a spinning blocky body (n = 4, the tabulated
                 shadow) dragged across the boundary between 2 ranks: the same dump (x, v, omega,
                 quaternion) as on 1 rank, to 1e-10.
+  restart       run N + restart + run N = run N + run N (1e-12) with `every 7`, a spinning
+                ellipsoid in shear flow.
   errors        bad input names the keyword/value and what is allowed: sphere laws on
                 superquadrics, a misspelt law name, a stray value after holzer_sommerfeld.
 """
@@ -113,13 +115,20 @@ def drag_force(axes, q, slip):
 
 def script(particles, fix_line, steps, thermo_every, style="superquadric", box=BOX,
            boundary="p p p", dt=1e-5, gravity=None, thermo="step f_cfd[1] f_cfd[2] f_cfd[3]",
-           extra=()):
+           extra=(), runs=1, read_restart=None, write_restart=None):
     """particles: [(x, y, z, shape dict)] with shape {'axes', 'blockiness', 'quat', 'v', 'omega',
-    'rho'} (superquadric) or {'d', 'v', 'omega', 'rho'} (sphere)."""
-    lines = ["atom_style %s" % style, "atom_modify map array sort 0 0",
-             "boundary %s" % boundary, "newton off", "units si", "communicate single vel yes",
-             "region box block %r %r %r %r %r %r units box" % tuple(box), "create_box 1 box",
-             "neighbor 0.001 bin", "neigh_modify delay 0", "timestep %r" % dt]
+    'rho'} (superquadric) or {'d', 'v', 'omega', 'rho'} (sphere); with read_restart they come
+    from that file instead."""
+    if read_restart:
+        lines = ["atom_modify map array sort 0 0", "read_restart %s" % read_restart, "newton off",
+                 "communicate single vel yes", "neighbor 0.001 bin", "neigh_modify delay 0",
+                 "timestep %r" % dt]
+        particles = []
+    else:
+        lines = ["atom_style %s" % style, "atom_modify map array sort 0 0",
+                 "boundary %s" % boundary, "newton off", "units si", "communicate single vel yes",
+                 "region box block %r %r %r %r %r %r units box" % tuple(box), "create_box 1 box",
+                 "neighbor 0.001 bin", "neigh_modify delay 0", "timestep %r" % dt]
     for k, (x, y, z, p) in enumerate(particles, start=1):
         lines.append("create_atoms 1 single %r %r %r units box" % (x, y, z))
         if style == "superquadric":
@@ -143,7 +152,9 @@ def script(particles, fix_line, steps, thermo_every, style="superquadric", box=B
               "variable vz equal vz[1]", "variable wx equal omegax[1]",
               "variable wz equal omegaz[1]",
               "thermo_style custom %s" % thermo, "thermo_modify format float %22.15e norm no",
-              "thermo %d" % thermo_every] + list(extra) + ["run %d" % steps]
+              "thermo %d" % thermo_every] + list(extra) + ["run %d" % steps] * runs
+    if write_restart:
+        lines.append("write_restart %s" % write_restart)
     return "\n".join(lines) + "\n"
 
 
@@ -306,6 +317,31 @@ def check_mpi(args, tmp):
           "ranks agree to %.1e" % (xs.min(), xs.max(), worst))
 
 
+def check_restart(args, tmp):
+    # run N + write_restart + (new process) read_restart + run N equals run N + run N in one
+    # process, with `every 7` (held forces) and N = 500 not a multiple of 7, for a spinning
+    # ellipsoid in shear flow (its orientation, and so its drag, changes all the time).
+    field = make_field(args, tmp, "shear.h5", FIELD_BOX, u=(1.0, 0, 0), shear=100.0)
+    p = {"axes": (150e-6, 100e-6, 60e-6), "quat": (1, 2, 2, 40), "rho": 2500.0, "v": (0.2, 0, 0),
+         "omega": (300.0, 200.0, -500.0)}
+    n = 500
+    common = dict(particles=[(0.003, 0.005, 0.005, p)], fix_line=fix(field, "drag "
+                  "holzer_sommerfeld every 7"), steps=n, thermo_every=n, dt=1e-5, gravity=9.81,
+                  thermo="step v_x v_vx v_vy v_vz v_wx v_wz f_cfd[1] f_cfd[2] f_cfd[3] f_cfd[4]")
+    _, log_full = run_erodem(args, tmp, script(runs=2, **common), "restart_full")
+    restart = os.path.join(tmp, "half.restart")
+    run_erodem(args, tmp, script(write_restart=restart, **common), "restart_a")
+    _, log_b = run_erodem(args, tmp, script(read_restart=restart, **common), "restart_b")
+    full, second = thermo_table(log_full), thermo_table(log_b)
+    a = [full[k][-1] for k in full]
+    b = [second[k][-1] for k in second]
+    worst = max(abs(x - y) / max(abs(x), 1e-300) for x, y in zip(a, b))
+    turned = abs(full["wx"][-1] - full["wx"][0]) / abs(full["wx"][0])
+    if full["Step"][-1] != 2 * n or worst > 1e-12 or turned < 1e-3:
+        sys.exit("FAIL restart: run N + run N %s vs N + restart + N %s (worst %.3e)" % (a, b, worst))
+    print("OK restart (every 7): N + restart + N = N + N steps to %.1e relative" % worst)
+
+
 def check_errors(args, tmp):
     field = make_field(args, tmp, "good.h5", FIELD_BOX)
     p = {"axes": (1e-4, 8e-5, 5e-5), "rho": 2500.0}
@@ -335,7 +371,8 @@ def check_errors(args, tmp):
 
 
 CHECKS = {"orientations": check_orientations, "sphere_limit": check_sphere_limit,
-          "settling": check_settling, "mpi": check_mpi, "errors": check_errors}
+          "settling": check_settling, "mpi": check_mpi, "restart": check_restart,
+          "errors": check_errors}
 
 
 def main():
