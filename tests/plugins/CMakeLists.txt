@@ -47,7 +47,7 @@ endforeach()
 # fix cfd/frozen on superquadrics (drag holzer_sommerfeld): hand values of the correlation at the
 # particle's orientation, the sphere limit, settling, MPI, bad input.
 set(ERODEM_CFD_FROZEN_SQ_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/cfd_frozen_superquadric_checks.py)
-foreach(check orientations sphere_limit settling mpi restart errors)
+foreach(check orientations blocky sphere_limit settling mpi restart errors)
   add_test(NAME plugins_cfd_frozen_superquadric_${check}
            COMMAND ${ERODEM_PYTHON} ${ERODEM_CFD_FROZEN_SQ_CHECKS} ${check} --erodem $<TARGET_FILE:erodem>
                    --make-field $<TARGET_FILE:make_box_field> --mpirun ${MPIEXEC_EXECUTABLE})

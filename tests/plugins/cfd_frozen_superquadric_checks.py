@@ -18,6 +18,11 @@ LIGGGHTS input, runs erodem and compares with values computed here from the Hoel
   orientations  a triaxial ellipsoid at rest in uniform gas, 3 orientations (quat X Y Z ANGLE):
                 the step-0 drag equals the hand value at that orientation (1e-9) and is along the
                 slip; the 3 forces differ (the orientation is used).
+  blocky        a rounded cube (n1 = n2 = 4, a = b = c), 2 orientations: the step-0 drag against
+                the correlation with the body's volume (Jaklic's beta-function form), surface
+                (quadrature of its graph), shadows (shoelace over projected support points of the
+                support function (sum |a_i d_i|^q)^(1/q)), to 2e-3 (erodem tabulates the
+                shadow of blocky bodies).
   sphere_limit  a = b = c, n1 = n2 = 2 superquadric (nve/superquadric) against atom_style sphere
                 (nve/sphere) of the same diameter and density, both drag holzer_sommerfeld with lift,
                 Magnus, buoyancy and torque in shear flow, spinning: trajectory, spin and the force
@@ -41,7 +46,8 @@ import sys
 import tempfile
 
 import numpy as np
-from scipy.special import ellipeinc, ellipkinc
+from scipy.integrate import dblquad
+from scipy.special import ellipeinc, ellipkinc, gamma
 
 from cfd_frozen_checks import MU_F, RHO_F, make_field, run_erodem, thermo_table
 
@@ -109,6 +115,63 @@ def drag_force(axes, q, slip):
     dv, phi, phi_perp, phi_par = sphericities(axes, rotation(q).T @ slip)
     re = RHO_F * dv * u / MU_F
     return math.pi / 8 * RHO_F * holzer_sommerfeld_cd(re, phi, phi_perp, phi_par) * dv * dv * u * slip
+
+
+# The blocky body |x/a|^n + |y/a|^n + |z/a|^n <= 1 (n1 = n2 = n, a = b = c), from its support
+# function h(d) = (sum |a_i d_i|^q)^(1/q), q = n/(n-1) (the dual norm), without erodem's geometry.
+
+def cube_volume(a, n):
+    """Jaklic et al. (2000) eq. 2.60 with e1 = e2 = 2/n."""
+    e = 2.0 / n
+    beta = lambda x, y: gamma(x) * gamma(y) / gamma(x + y)
+    return 2 * a ** 3 * e * e * beta(e / 2 + 1, e) * beta(e / 2, e / 2)
+
+
+def cube_area(a, n):
+    """Surface: 48 times the graph z(x, y) over the part of an octant where z is the largest
+    coordinate and y <= x (smooth there: z >= 3^(-1/n)), by adaptive quadrature."""
+    def integrand(y, x):
+        z = (1 - x ** n - y ** n) ** (1 / n)
+        zx, zy = -x ** (n - 1) * z ** (1 - n), -y ** (n - 1) * z ** (1 - n)
+        return math.sqrt(1 + zx * zx + zy * zy)
+    val, _ = dblquad(integrand, 0, 0.5 ** (1 / n), 0,
+                     lambda x: min(x, (1 - 2 * x ** n) ** (1 / n)), epsabs=1e-13, epsrel=1e-12)
+    return 48 * val * a * a
+
+
+def cube_shadow(a, n, u, m=20000):
+    """Area of the shadow normal to u: shoelace over the projected support points s(e) of the
+    in-plane directions e (the shadow's boundary), m of them (chord error ~1e-8)."""
+    u = np.asarray(u, float) / np.linalg.norm(u)
+    e1 = np.cross(u, [1.0, 0, 0] if abs(u[0]) < 0.9 else [0, 1.0, 0])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(u, e1)
+    th = 2 * math.pi * np.arange(m) / m
+    d = np.outer(np.cos(th), e1) + np.outer(np.sin(th), e2)
+    q = n / (n - 1.0)
+    ad = np.abs(a * d)
+    h = np.sum(ad ** q, axis=1) ** (1 / q)
+    pts = a * np.sign(d) * ad ** (q - 1) / (h ** (q - 1))[:, None]
+    x, y = pts @ e1, pts @ e2
+    return 0.5 * abs(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+
+
+def cube_drag_force(a, n, q, slip, samples=180):
+    slip = np.asarray(slip, float)
+    u = np.linalg.norm(slip)
+    w = rotation(q).T @ slip / u
+    dv = (6 * cube_volume(a, n) / math.pi) ** (1 / 3)
+    area, ref = cube_area(a, n), math.pi * dv * dv / 4
+    e1 = np.cross(w, [1.0, 0, 0] if abs(w[0]) < 0.9 else [0, 1.0, 0])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(w, e1)
+    psi = math.pi * (np.arange(samples) + 0.5) / samples
+    mean = np.mean([cube_shadow(a, n, math.cos(p) * e1 + math.sin(p) * e2, 4000) for p in psi])
+    phi, phi_perp, phi_par = min(1.0, 4 * ref / area), ref / cube_shadow(a, n, w), \
+        ref / (area / 2 - mean)
+    re = RHO_F * dv * u / MU_F
+    cd = holzer_sommerfeld_cd(re, phi, phi_perp, phi_par)
+    return math.pi / 8 * RHO_F * cd * dv * dv * u * slip, (phi, phi_perp, phi_par)
 
 
 # --- inputs -------------------------------------------------------------------------------------
@@ -187,6 +250,30 @@ def check_orientations(args, tmp):
               "slip to %.0e" % (axis, angle, got[0], want[0], err, across))
     if (max(forces) - min(forces)) / max(forces) < 0.05:
         sys.exit("FAIL orientations: the forces %s hardly depend on the orientation" % forces)
+
+
+def check_blocky(args, tmp):
+    # A rounded cube (n1 = n2 = 4, a = b = c): its descriptors come from erodem's tables (shadow
+    # within 2e-3 of exact for n = 4, docs/physics.md), so 2e-3 here.
+    a, n, rho_p, U = 80e-6, 4.0, 2500.0, (5.0, 0.0, 0.0)
+    field = make_field(args, tmp, "uniform.h5", FIELD_BOX, u=U)
+    for k, (axis, angle) in enumerate((((1, 0, 0), 0.0), ((1, 1, 1), 25.0))):
+        p = {"axes": (a, a, a), "blockiness": (n, n), "quat": tuple(axis) + (angle,),
+             "rho": rho_p}
+        text = script([(0.005, 0.005, 0.005, p)],
+                      fix(field, "drag holzer_sommerfeld lift off magnus off torque off "
+                                 "buoyancy no"), 0, 1)
+        _, log = run_erodem(args, tmp, text, "blocky%d" % k)
+        t = thermo_table(log)
+        got = np.array([t["cfd[%d]" % i][0] for i in (1, 2, 3)])
+        want, phis = cube_drag_force(a, n, quaternion(axis, angle), U)
+        err = np.linalg.norm(got - want) / np.linalg.norm(want)
+        if err > 2e-3:
+            sys.exit("FAIL blocky: quat %s %s: drag %s N, hand %s N (%.2e; phi, phi_perp, phi_par "
+                     "%s)" % (axis, angle, got, want, err, phis))
+        print("OK blocky n = 4, quat %s %g deg: drag %.6e N, reference %.6e N (%.1e relative; "
+              "phi %.5f, phi_perp %.5f, phi_par %.5f)" % ((axis, angle, got[0], want[0], err)
+                                                           + tuple(phis)))
 
 
 def sphere_limit_input(style, field, steps):
@@ -370,7 +457,7 @@ def check_errors(args, tmp):
         print("OK error (%s): %s" % (style, errors[0].strip()))
 
 
-CHECKS = {"orientations": check_orientations, "sphere_limit": check_sphere_limit,
+CHECKS = {"orientations": check_orientations, "blocky": check_blocky, "sphere_limit": check_sphere_limit,
           "settling": check_settling, "mpi": check_mpi, "restart": check_restart,
           "errors": check_errors}
 
