@@ -446,7 +446,8 @@ def check_errors(args, tmp):
         (sq_atom + [good, "timestep 1e-6", "fix integr all nve/superquadric scheme 1"],
          ["unknown keyword 'scheme'", "valid: integration_scheme"]),
         (sq_atom + [good, "fix gas all cfd/frozen file field.h5"],
-         ["fix cfd/frozen: atom_style superquadric is not supported yet"]),
+         ["fix cfd/frozen: drag difelice is a sphere law; atom_style superquadric needs drag "
+          "holzer_sommerfeld"]),
     ]
     for k, (lines, expected) in enumerate(cases):
         proc, text = run_input(args.erodem, args, tmp, "\n".join(lines) + "\n", "error%d" % k,
