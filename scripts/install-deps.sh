@@ -15,6 +15,7 @@ packages=(
   libgtest-dev                      # unit tests
   python3 python3-numpy python3-matplotlib python3-h5py  # scripts (system interpreter)
   python3-vtk9                      # post-processing: LIGGGHTS VTK mesh dumps (erodem.post)
+  python3-scipy                     # tests: independent quadratures and special functions
   snakemake                         # batch studies
 )
 
