@@ -31,6 +31,7 @@ list(REMOVE_ITEM ERODEM_STYLE_SOURCES
      ${CMAKE_CURRENT_SOURCE_DIR}/erodem_main.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/error_without_tips.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/atom_style_interposition.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/coarse_graining_interposition.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/style_registry.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/erodem_styles.cpp)
 # Sources that include LIGGGHTS' VTK dump headers (none yet) go here, they need -DLAMMPS_VTK.
@@ -63,7 +64,9 @@ endforeach()
 # Two files replace library symbols by interposition and must be in the executable itself (a
 # static-library member would not be linked: nothing in erodem references them):
 # error_without_tips.cpp LIGGGHTS' error functions, atom_style_interposition.cpp
-# LAMMPS_NS::Atom::new_avec (atom_style superquadric).
-add_executable(erodem erodem_main.cpp error_without_tips.cpp atom_style_interposition.cpp)
+# LAMMPS_NS::Atom::new_avec (atom_style superquadric), coarse_graining_interposition.cpp
+# PropertyRegistry::init/connect and Error::cg (the parcel contact law).
+add_executable(erodem erodem_main.cpp error_without_tips.cpp atom_style_interposition.cpp
+               coarse_graining_interposition.cpp)
 target_link_libraries(erodem PRIVATE erodem_plugins ${CMAKE_DL_LIBS})
 target_compile_options(erodem PRIVATE -Wall -Wextra)

@@ -3,6 +3,7 @@
 // line here. The summary is what `erodem -h` lists; each style has a doc page in docs/.
 #include "style_registry.h"
 
+#include "command_coarsegraining.h"
 #include "command_reset_time.h"
 #include "command_set.h"
 #include "fix_cfd_frozen.h"
@@ -25,6 +26,8 @@ const std::vector<StyleEntry>& plugin_styles() {
                                                         "superquadric (docs/fix_nve_superquadric.md)"),
       command_override<CommandSet>("set", "stock set plus shape/blockiness/quat for atom_style "
                                           "superquadric (docs/atom_style_superquadric.md)"),
+      command_style<CommandCoarsegraining>("coarsegraining", "parcels of alpha^3 originals: "
+                                           "LIGGGHTS-PFM's command (docs/command_coarsegraining.md)"),
       command_style<CommandResetTime>("reset_time", "set the simulated time of the current step, "
                                                     "e.g. after read_restart (docs/erodem.md)"),
   };

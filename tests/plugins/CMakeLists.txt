@@ -46,6 +46,7 @@ endforeach()
 
 add_subdirectory(wear_siem)  # fix wear/siem
 add_subdirectory(wall_gran_facets)  # fix wall/gran facet edges
+add_subdirectory(coarse_graining)  # coarsegraining and the parcel contact law
 
 # atom_style superquadric, its set keywords and fix nve/superquadric: analytic rigid-body references,
 # MPI, restart, dump columns and bad input (superquadric_checks.py).
