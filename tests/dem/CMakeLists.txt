@@ -4,8 +4,10 @@
 #                independent counts exact, particles lost through a hole cut in the wall counted
 #   bad_params: named errors for bad [particles]/[dem] values
 #   resume: a stopped dem stage resumes from its restart files
+#   coarse_graining_case: particles.coarse_graining in the script, a study sweep, a small U-bend of parcels
 # Timeout 600 s: test_resume took 150 s at load ~9 and 256 s at load ~13 on the shared 2 cores.
-set(ERODEM_DEM_TESTS test_contact_calibration test_small_ubend test_bad_params test_resume)
+set(ERODEM_DEM_TESTS test_contact_calibration test_small_ubend test_bad_params test_resume
+    test_coarse_graining_case)
 foreach(t IN LISTS ERODEM_DEM_TESTS)
   add_test(NAME dem_${t} COMMAND ${ERODEM_PYTHON} -m unittest -v ${t}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -27,6 +27,9 @@ DEM_PARAMS = [
      "particle diameter (paper: 60, 100, 150, 200, 250 um)"),
     ("particles.mass_flow", "float", 0.000208, "kg/s", "> 0", _pos,
      "particle mass flow through the inlet"),
+    ("particles.coarse_graining", "float", 1.0, "-", "1 <= alpha <= 10", lambda v: 1 <= v <= 10,
+     "coarse graining: each particle is a parcel of alpha^3 originals, diameter alpha d, same mass "
+     "flow (1 = off; docs/command_coarsegraining.md)"),
     ("particles.velocity", "float", 2.5, "m/s", "> 0", _pos,
      "mean initial velocity along the inlet normal (into the pipe)"),
     ("particles.velocity_fluctuation", "float", 1.6, "m/s", "0 <= f < velocity",
@@ -38,6 +41,9 @@ DEM_PARAMS = [
      "normal restitution coefficient (particle-wall and particle-particle)"),
     ("dem.friction", "float", 0.3, "-", "0 <= mu <= 2", lambda v: 0 <= v <= 2,
      "Coulomb friction coefficient f_s (paper: not given)"),
+    ("dem.cg_friction", "int", 0, "-", "0 or 1", lambda v: v in (0, 1),
+     "with coarse graining: 0 parcel friction f_s (the literature's), 1 f_s / sqrt(alpha) (the "
+     "paper's eq. 30; E_shear per parcel then low by up to 1/sqrt(alpha))"),
     ("dem.fill_time", "float", 0.045, "s", "> 0", _pos,
      "feeding time before wear is accumulated (paper: 1 s)"),
     ("dem.wear_time", "float", 0.02, "s", "> 0", _pos,

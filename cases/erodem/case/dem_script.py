@@ -32,14 +32,30 @@ def contact_time(k, m_eff, eta=0.0):
     return math.pi / math.sqrt(k / m_eff - (eta / (2.0 * m_eff)) ** 2)
 
 
+def coarse_graining(v):
+    """alpha of particles.coarse_graining (1: off)."""
+    return float(v.get("particles.coarse_graining", 1.0))
+
+
+def parcel_diameter(v):
+    """Diameter [m] of the simulated particles: alpha d (d itself without coarse graining)."""
+    return coarse_graining(v) * v["particles.diameter"]
+
+
 def contact_settings(v):
-    """Contact coefficients and time step for the case values v (flat dotted dict)."""
+    """Contact coefficients and time step for the case values v (flat dotted dict).
+
+    The coefficients are the ORIGINALS' (Table 1 for one particle of particles.diameter); under
+    coarse graining the script's `coarsegraining` command scales them to the parcel's (k x alpha,
+    gamman / alpha: docs/command_coarsegraining.md), which lasts alpha times longer in contact:
+    the time step is taken from the parcel's contact time, alpha t_c."""
+    alpha = coarse_graining(v)
     m = sphere_mass(v["particles.density"], v["particles.diameter"])
     kn, e = v["dem.kn"], v["dem.restitution"]
     eta_wall = damping_from_restitution(e, kn, m)          # particle-wall: m_eff = m
     eta_pair = damping_from_restitution(e, kn, 0.5 * m)    # two equal particles: m_eff = m/2
-    tc = contact_time(kn, m, eta_wall)
-    return {"mass": m, "eta_wall": eta_wall, "eta_pair": eta_pair,
+    tc = alpha * contact_time(kn, m, eta_wall)
+    return {"mass": m, "parcel_mass": alpha ** 3 * m, "eta_wall": eta_wall, "eta_pair": eta_pair,
             "gamman_wall": eta_wall / m, "gamman_pair": eta_pair / (0.5 * m),
             "contact_time": tc, "dt": tc / v["dem.steps_per_contact"]}
 
@@ -84,9 +100,16 @@ def insertion_extrusion(v):
     (every extrude / v0 s). At least 3 diameters and 1e-4 s of flow, and long enough for 2
     particles per batch: batches of less than one particle lose mass (measured: 17 % too
     little feed at 0.12 particles per batch)."""
-    m = sphere_mass(v["particles.density"], v["particles.diameter"])
+    d = parcel_diameter(v)
+    m = sphere_mass(v["particles.density"], d)
     period = max(1e-4, 2.0 * m / v["particles.mass_flow"])
-    return max(3.0 * v["particles.diameter"], v["particles.velocity"] * period)
+    return max(3.0 * d, v["particles.velocity"] * period)
+
+
+def skin(v):
+    """The neighbour skin [m] the run has: dem.skin is the originals' and LIGGGHTS' `neighbor`
+    scales it by alpha under coarse graining (as LIGGGHTS-PFM)."""
+    return coarse_graining(v) * v["dem.skin"]
 
 
 def _g(x):
@@ -105,7 +128,7 @@ BOX_FACES_STL = "box_faces.stl"   # under DIR/dem, written by the stage (box_fac
 def box_extent(v, bounds):
     """(lo, hi) of the simulation box [m]: the STLs' bounds padded by skin + insertion
     extrusion + 5 mm (the insertion volume lies outside the inlet face)."""
-    pad = v["dem.skin"] + insertion_extrusion(v) + 0.005
+    pad = skin(v) + insertion_extrusion(v) + 0.005
     return [x - pad for x in bounds[0]], [x + pad for x in bounds[1]]
 
 
@@ -113,7 +136,7 @@ def box_face_inset(v):
     """Distance [m] of the counting surface inside the box faces: more than a skin, so that a
     particle marked on crossing it is deleted (at the next neighbour build, within half a skin
     of travel) before it can reach the box face, where LIGGGHTS would drop it uncounted."""
-    return v["dem.skin"] + 0.0025
+    return skin(v) + 0.0025
 
 
 def box_centre(v, bounds):
@@ -191,6 +214,9 @@ def build(v, bend, bounds, resume_step=None):
     add(f"variable dt          equal {_g(dt)}   # s, time step = t_c / {v['dem.steps_per_contact']}")
     add(f"variable t_contact   equal {_g(c['contact_time'])}   # s, particle-wall contact time of k_n, e")
     add(f"variable m_particle  equal {_g(c['mass'])}   # kg, one {d * 1e6:g} um sphere")
+    if c["parcel_mass"] != c["mass"]:
+        add(f"variable m_parcel    equal {_g(c['parcel_mass'])}   # kg, one parcel of "
+            f"{coarse_graining(v) ** 3:g} originals")
     add(f"variable t_fill      equal {_g(t_fill)}   # s, feeding before the wear window")
     add(f"variable t_end       equal {_g(t_fill + t_wear)}   # s, end of the run")
     add(f"variable steps_fill  equal {fill_steps}")
@@ -198,6 +224,14 @@ def build(v, bend, bounds, resume_step=None):
     add('print "erodem dem: time step ${dt} s = contact time ${t_contact} s / '
         f'{v["dem.steps_per_contact"]}; {total_steps} steps to t = ${{t_end}} s"')
     add("")
+    alpha = coarse_graining(v)
+    if alpha != 1.0:
+        # before the box and any fix: every size and contact value below is the originals'
+        add(f"# ---- coarse graining: parcels of alpha^3 = {alpha ** 3:g} originals, diameter "
+            f"{parcel_diameter(v) * 1e6:g} um ----")
+        add(f"coarsegraining {_g(alpha)}" + (" friction sqrt_alpha" if v["dem.cg_friction"] else "")
+            + "   # docs/command_coarsegraining.md")
+        add("")
     if resume_step is None:
         add("atom_style granular")
         add("atom_modify map array sort 0 0   # no spatial sort: its bins span the whole box")
@@ -217,9 +251,11 @@ def build(v, bend, bounds, resume_step=None):
         add(f"read_restart restart/{restart_name(resume_step)}")
         add("newton off")
         add("communicate single vel yes")
-    add(f"neighbor {_g(v['dem.skin'])} bin   # skin [m]: a performance setting (DESIGN.md)")
+    add(f"neighbor {_g(v['dem.skin'])} bin   # skin [m]: a performance setting (DESIGN.md)"
+        + (f"; x alpha = {_g(skin(v))} under coarsegraining" if alpha != 1.0 else ""))
     # bins of D/4: skin-sized bins over a 1 m box cost more to clear than the particles need
-    add(f"neigh_modify delay 0 binsize {_g(0.25 * bend['diameter'])}")
+    # (LIGGGHTS multiplies binsize by alpha under coarse graining: given as D / (4 alpha))
+    add(f"neigh_modify delay 0 binsize {_g(0.25 * bend['diameter'] / alpha)}")
     add("")
     add("# ---- contact: BEGIN (materials; type pairs 1-1 particle-particle, 1-2 particle-wall) ----")
     kn, kt, mu = v["dem.kn"], v["dem.kt"], v["dem.friction"]

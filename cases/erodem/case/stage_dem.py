@@ -41,6 +41,10 @@ def check_values(v):
     if d >= 0.25 * D:
         raise CaseError(f"particles.diameter = {d!r}: must be below geometry.diameter / 4 "
                         f"= {0.25 * D!r} m")
+    if dem_script.parcel_diameter(v) >= 0.25 * D:
+        raise CaseError(f"particles.coarse_graining = {v['particles.coarse_graining']!r}: the "
+                        f"parcels' diameter {dem_script.parcel_diameter(v)!r} m must be below "
+                        f"geometry.diameter / 4 = {0.25 * D!r} m")
     if v["particles.velocity_fluctuation"] >= v["particles.velocity"]:
         raise CaseError(f"particles.velocity_fluctuation = {v['particles.velocity_fluctuation']!r}"
                         f": must be below particles.velocity = {v['particles.velocity']!r} m/s "
@@ -246,7 +250,7 @@ def run(case_dir, v, options, printer):
 
     drop_files_before_window(dem_dir)
     raw = parse_mass_balance(os.path.join(dem_dir, "log.dem"))
-    balance = mass_balance(raw, c["mass"])
+    balance = mass_balance(raw, c["parcel_mass"])   # one simulated particle (a parcel under coarse graining)
     with open(os.path.join(dem_dir, "mass_balance.json"), "w", encoding="utf-8") as f:
         json.dump(balance, f, indent=2)
         f.write("\n")

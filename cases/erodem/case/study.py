@@ -35,7 +35,8 @@ REPORTS = ("erodem-report", "erodem-penetration")
 PROFILE_KEYS = {"particle_rate", "fill_gas_transits"}    # profile entries that are not case keys
 # short run-name tags of the keys studies vary (others get the key's last part)
 TAGS = {"particles.diameter": ("d", 1e6), "gas.velocity": ("u", 1.0),
-        "geometry.r_over_d": ("rd", 1.0), "particles.mass_flow": ("mf", 1e6)}
+        "geometry.r_over_d": ("rd", 1.0), "particles.mass_flow": ("mf", 1e6),
+        "particles.coarse_graining": ("cg", 1.0)}
 
 
 def _fail(path, msg):
@@ -133,6 +134,9 @@ def expand(path, profile):
             # at least `transits` times the pipe length over the gas velocity
             values["dem.fill_time"] = max(values["dem.fill_time"],
                                           transits * pipe_length(values) / values["gas.velocity"])
+        if values["particles.coarse_graining"] == 1.0:
+            values["dem.cg_friction"] = 0   # no parcels, no friction rule: one run for both
+        # the cap counts the originals' mass: every coarse-graining ratio runs the same kg/s
         m_p = values["particles.density"] * math.pi / 6.0 * values["particles.diameter"] ** 3
         mass_flow = nominal if not rate or rate <= 0 else min(nominal, float(rate) * m_p)
         values["particles.mass_flow"] = mass_flow
@@ -140,6 +144,9 @@ def expand(path, profile):
             name = "_".join(tag(k, values[k]) for k in ("particles.diameter", "gas.velocity"))
             if values["geometry.r_over_d"] != base_values["geometry.r_over_d"]:
                 name = tag("geometry.r_over_d", values["geometry.r_over_d"]) + "_" + name
+            if values["particles.coarse_graining"] != 1.0:   # parcels: cg3, cg3_fsqrt
+                name += "_" + tag("particles.coarse_graining", values["particles.coarse_graining"])
+                name += "_fsqrt" if values["dem.cg_friction"] else ""
         for other in order:   # the same values under another name: one run
             if runs[other]["values"] == values:
                 return other
