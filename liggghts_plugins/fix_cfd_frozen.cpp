@@ -272,8 +272,11 @@ void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s, double* held) {
   const double alpha = force->cg(atom->type[i]);
   const Vec3 slip = gas.U - Vec3{v[i][0], v[i][1], v[i][2]};
   const bool spin = options_.magnus || options_.torque;
+  // Relative rotation of the originals: a parcel's originals spin at alpha omega (coarse_graining.h).
   const Vec3 rotation =
-      spin ? 0.5 * gas.vorticity - Vec3{atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]}
+      spin ? 0.5 * gas.vorticity - Vec3{ph::cg_original_spin(atom->omega[i][0], alpha),
+                                         ph::cg_original_spin(atom->omega[i][1], alpha),
+                                         ph::cg_original_spin(atom->omega[i][2], alpha)}
            : Vec3{0, 0, 0};
   const Vec3 zero{0.0, 0.0, 0.0};
   const Vec3 drag =

@@ -5,8 +5,16 @@
 // original particle (diameter d/alpha, same slip, same rotation, same gas) and multiply by
 // alpha^3, so the coarse particle has the originals' acceleration. This is what the paper's
 // corrected eqs. 31-34 express for drag and Saffman lift (see docs/physics.md for where the printed
-// forms differ). The fluid torque is scaled by alpha^5 instead, because the coarse particle's
-// moment of inertia is alpha^5 times an original's: that keeps the originals' spin relaxation rate.
+// forms differ).
+//
+// Spin (issue 11's convention): a parcel's contacts give it 1/alpha of its originals' spin (the
+// same surface speed omega d/2: tangential impulse ~ alpha^3, lever ~ alpha, inertia ~ alpha^5),
+// so the originals a parcel stands for spin at alpha omega_p. The fluid's spin effects (Magnus
+// lift, fluid torque) are evaluated for them: rotation Omega = 0.5 curl u - alpha omega_p
+// (cg_original_spin). The fluid torque is then alpha^4 times an original's: with I_p = alpha^5 I_o
+// and omega_p = omega_o / alpha, I_p d omega_p/dt = alpha^4 I_o d omega_o/dt. That keeps both
+// conventions consistent (omega_p stays omega_o / alpha under the gas too) and the originals' spin
+// relaxation rate; the Magnus lift of a rebounding parcel is then alpha^3 its originals'.
 #pragma once
 
 #include <cmath>
@@ -23,9 +31,15 @@ inline double cg_force_scale(double alpha) {
   return alpha * alpha * alpha;
 }
 
-// Factor from one original particle's fluid torque to the coarse particle's (inertia ratio).
+// Factor from one original particle's fluid torque to the coarse particle's: inertia ratio
+// alpha^5 over the spin ratio alpha (the spin convention above).
 inline double cg_torque_scale(double alpha) {
-  return alpha * alpha * alpha * alpha * alpha;
+  return alpha * alpha * alpha * alpha;
+}
+
+// The spin of the originals a parcel of spin omega_p stands for (the spin convention above).
+inline double cg_original_spin(double omega_parcel, double alpha) {
+  return alpha * omega_parcel;
 }
 
 // Eq. 30 (text): sliding friction corrected so the coarse system dissipates at the original rate.

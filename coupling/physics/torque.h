@@ -3,8 +3,8 @@
 // torque on the particle [N m], along Omega, i.e. opposing the particle's rotation relative to the
 // gas. Above Re_r = 100, where the paper gives no form, the Dennis form is kept (continuous, no
 // new constant; Kratos' torque law applies the same form up to Re_r = 1000). Coarse graining:
-// original particle d/alpha at the same rotation, torque times alpha^5 (inertia ratio;
-// coarse_graining.h).
+// original particle d/alpha at the originals' rotation, torque times alpha^4 (inertia ratio over
+// spin ratio; coarse_graining.h).
 #pragma once
 
 #include <cmath>

@@ -98,11 +98,13 @@ TEST(CoarseGraining, EveryFluidForceGivesTheOriginalParticlesAcceleration) {
     case 6:
       got = buoyancy_force(kGravity, kD, kRhoAir, alpha)[k] / kCoarseMass;
       break;
+    // Torque: the rotation is the originals' (alpha times the parcel's spin, coarse_graining.h),
+    // so the parcel's angular acceleration is 1/alpha of theirs: alpha x it is the table's.
     case 7:
-      got = rotational_torque(kRotation, kD, kRhoAir, kMuAir, alpha)[k] / kCoarseInertia;
+      got = alpha * rotational_torque(kRotation, kD, kRhoAir, kMuAir, alpha)[k] / kCoarseInertia;
       break;
     case 8:
-      got = rotational_torque(kFastRotation, kD, kRhoAir, kMuAir, alpha)[k] / kCoarseInertia;
+      got = alpha * rotational_torque(kFastRotation, kD, kRhoAir, kMuAir, alpha)[k] / kCoarseInertia;
       break;
     default:
       FAIL() << "coarse_graining_acceleration.csv: unknown law_id " << law;

@@ -24,6 +24,11 @@ laws, and other erodem runs (ranks, restart).
                 velocity ratio = e (1 %), parcel kinetic energy lost = alpha^3 x the originals'.
   free_flight   a parcel and an original released with the same velocity in the same frozen
                 field (drag, Saffman lift, buoyancy, gravity) follow the same trajectory (1e-9).
+  spin          after a wall impact the parcel spins at 1/alpha of the original (surface speed
+                kept, 1e-3); in gas with Magnus lift and fluid torque, a parcel with that spin and
+                an original keep the same trajectory and spin ratio (1e-9), the parcel's Magnus
+                lift alpha^3 the original's: fix cfd/frozen evaluates the originals' spin alpha
+                omega_p, torque alpha^4 (coarse_graining.h).
   insertion     particletemplate/sphere given the original's radius inserts parcels of radius
                 alpha r; the same mass of feed is alpha^3 fewer particles.
   mpi           the wall impacts on 2 ranks (the wall across the rank boundary) equal 1 rank.
@@ -100,7 +105,8 @@ def data_file(spheres, radius, ntypes=1, box=(-0.03, 0.03, -0.01, 0.01, -0.005, 
     lines += ["%d %d %r %r %r %r %r" % (i, min(i, ntypes), 2 * radius, DENSITY, s[0], s[1], s[2])
               for i, s in enumerate(spheres, start=1)]
     lines += ["", "Velocities", ""]
-    lines += ["%d %r %r %r 0 0 0" % (i, s[3], s[4], s[5]) for i, s in enumerate(spheres, start=1)]
+    lines += ["%d %r %r %r %r %r %r" % ((i,) + tuple(s[3:6]) + tuple((list(s[6:9]) + [0, 0, 0])[:3]))
+              for i, s in enumerate(spheres, start=1)]
     return "\n".join(lines) + "\n"
 
 
@@ -134,7 +140,8 @@ variable vx1 equal vx[1]
 variable vz1 equal vz[1]
 variable z1 equal z[1]
 variable m1 equal mass[1]
-thermo_style custom step time f_wear v_vx1 v_vz1 v_z1 v_m1
+variable wy1 equal omegay[1]
+thermo_style custom step time f_wear v_vx1 v_vz1 v_z1 v_m1 v_wy1
 thermo_modify format float %.15g
 thermo 1
 run {steps}
@@ -182,7 +189,7 @@ def impact_summary(rows, alpha):
     touching = [r for r in rows if r[5] < radius]
     last = rows[-1]
     return {"vx": last[3], "vz": last[4], "contact_steps": len(touching), "E": last[2],
-            "m": last[6]}
+            "m": last[6], "wy": last[7]}
 
 
 def reference_impact(alpha, vx, vz, mu, kn, kt, gamma_n, t_end, h=1.0e-9):
@@ -349,6 +356,59 @@ run 1000
           all(r[1] != 0 for r in traj[ALPHA]),
           f"free flight: parcel and original trajectories agree to {worst:.1e} (1e-9 allowed) "
           f"over {moved * 1000:.2f} mm")
+
+
+def check_spin(args):
+    # 1. The impact: a parcel leaves the wall with 1/alpha of the originals' spin (surface speed
+    # kept), the convention fix cfd/frozen builds on.
+    label, vx, vz = IMPACTS[0]
+    o = impact_summary(wall_impact(args, 1.0, vx, vz)[0], 1.0)
+    p = impact_summary(wall_impact(args, ALPHA, vx, vz)[0], ALPHA)
+    check(abs(o["wy"]) > 10 and rel(ALPHA * p["wy"], o["wy"]) < 1e-3,
+          f"{label}: spin after the impact: parcel {p['wy']:.4f} rad/s = original "
+          f"{o['wy']:.4f} / alpha (ratio {o['wy'] / p['wy']:.5f})")
+    # 2. After the impact, in uniform gas with drag, Magnus lift and fluid torque: the parcel
+    # (spin omega / alpha) and the original (spin omega) keep the same trajectory and the spin
+    # ratio; the parcel's Magnus lift is alpha^3 the original's (thermo f_cfd[4-6]: no vorticity,
+    # so no Saffman lift).
+    tmp = tempfile.mkdtemp(prefix="cg_field_")
+    workdirs.append(tmp)
+    field = os.path.join(tmp, "uniform.h5")
+    subprocess.run([args.make_field, field, "--box", "-0.001", "-0.001", "-0.001", "0.021",
+                    "0.011", "0.011", "--cells", "3", "3", "3", "--U", "5", "0", "0", "--shear",
+                    "0", "--rho", "1.2", "--nu", "1.5e-5"], check=True, capture_output=True)
+    d, w0 = 150e-6, o["wy"] * RADIUS / 75e-6   # the impact's surface speed on a 150 um original
+    runs = {}
+    for alpha in (1.0, ALPHA):
+        spheres = [(0.002, 0.005, 0.005, o["vx"], 0.0, o["vz"], 0.0, w0 / alpha, 0.0)]
+        script = (head(alpha) + "read_data data.lmp\n"
+                  f"set type 1 diameter {d!r}\n"
+                  "neighbor 0.002 bin\nneigh_modify delay 0\n"
+                  + CONTACT.format(gamman=GAMMA_WALL).replace(f"timestep {DT!r}", "timestep 1e-6")
+                  + f"fix cfd all cfd/frozen file {field} lift off magnus oesterle_dinh buoyancy no\n"
+                  """fix integr all nve/sphere
+variable x1 equal x[1]
+variable z1 equal z[1]
+variable wy1 equal omegay[1]
+thermo_style custom step v_x1 v_z1 v_wy1 f_cfd[4] f_cfd[6]
+thermo_modify format float %.17g
+thermo 200
+run 2000
+""")
+        box = (-0.001, 0.021, -0.001, 0.011, -0.001, 0.011)
+        workdir, _ = run_erodem(args, script, files=[("data.lmp", data_file(spheres, d / 2, box=box))])
+        runs[alpha] = thermo(os.path.join(workdir, "log.case"))[1]
+    ro, rp = runs[1.0], runs[ALPHA]
+    traj = max(max(rel(a[1], b[1]), rel(a[2], b[2])) for a, b in zip(rp, ro))
+    spin = max(rel(ALPHA * a[3], b[3]) for a, b in zip(rp, ro))
+    magnus = max(rel(a[5], ALPHA ** 3 * b[5]) for a, b in zip(rp, ro))
+    decay = ro[-1][3] / ro[0][3]
+    check(len(rp) == len(ro) == 11 and traj < 1e-9 and spin < 1e-9 and decay < 0.999,
+          f"after the impact, in gas: trajectory equal to {traj:.1e}, spin ratio alpha to "
+          f"{spin:.1e} while the spin relaxes to {decay:.4f} of its value")
+    check(magnus < 1e-9 and abs(ro[0][5]) > 0,
+          f"Magnus lift of the parcel = alpha^3 x the original's ({rp[0][5]:.4e} vs "
+          f"{ro[0][5]:.4e} N, to {magnus:.1e})")
 
 
 def check_insertion(args):
