@@ -15,6 +15,8 @@ laws, and other erodem runs (ranks, restart).
                 alpha (one step), impulse ratio alpha^3, E_shear ratio alpha^3 (0.5 %); the
                 original's E_shear vs the reference (1 %); the log's table of the parcel law; the
                 set diameter of the original gives the parcel's mass alpha^3 m.
+  hertz         model hertz (E, nu, e, f_s unchanged, nothing scaled): the same ratios as
+                contact_law (rebound 1e-3, contact time alpha, E_shear alpha^3 at 0.5 %).
   restitution   head-on wall impact at alpha = 3: rebound ratio = the set e = 0.80 (analytic,
                 0.5 %); without erodem's damping scaling it would be ~0.5 (shown by the reference).
   friction      `friction sqrt_alpha`: parcel/original E_shear ratio = the reference's ratio at
@@ -130,6 +132,18 @@ pair_coeff * *
 timestep {DT!r}
 """
 
+# Hertz with the Young's modulus of quartz sand (peak overlap 0.3 % of R at 1.4 m/s): LIGGGHTS'
+# model hertz, which erodem leaves unscaled (its stiffness and damping follow from R and m).
+HERTZ = f"""hard_particles yes
+fix m1 all property/global youngsModulus peratomtype 7.0e10
+fix m2 all property/global poissonsRatio peratomtype 0.25
+fix m3 all property/global coefficientRestitution peratomtypepair 1 {E_REST!r}
+fix m5 all property/global coefficientFriction peratomtypepair 1 {MU!r}
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep {DT!r}
+"""
+
 WALL = f"""fix wall all mesh/surface file {STRIP} type 1
 fix wg all wall/gran model hooke/stiffness tangential history mesh n_meshes 1 meshes wall
 fix wear all wear/siem mesh wall flow_pressure 1e9 file wear_*.csv every {{steps}}
@@ -148,7 +162,7 @@ run {steps}
 """
 
 
-def wall_impact(args, alpha, vx, vz, extra_cg="", procs=1, split=None):
+def wall_impact(args, alpha, vx, vz, extra_cg="", procs=1, split=None, hertz=False):
     """One sphere of the ORIGINAL's size (set diameter) hitting strip.stl at (vx, vz); the script
     is the same for every alpha apart from the coarsegraining line. Returns (log rows, workdir)."""
     steps = int(round(alpha * 2500))  # approach, contact (~14 us x alpha), flight
@@ -158,6 +172,9 @@ def wall_impact(args, alpha, vx, vz, extra_cg="", procs=1, split=None):
              f"set type 1 diameter {2 * RADIUS!r}\n"
              f"neighbor {0.5 * alpha * RADIUS!r} bin\nneigh_modify delay 0\n"
              + CONTACT.format(gamman=GAMMA_WALL) + WALL.format(steps=steps))
+    if hertz:
+        setup = setup.replace(CONTACT.format(gamman=GAMMA_WALL), HERTZ).replace(
+            "wall/gran model hooke/stiffness", "wall/gran model hertz")
     files = [("data.lmp", data_file(spheres, RADIUS))]
     if split is None:
         workdir, proc = run_erodem(args, setup + TAIL.format(steps=steps), procs, files=files)
@@ -233,6 +250,25 @@ def check_contact_law(args):
         check(all(w in table for w in want),
               f"{label}: the log's table of the parcel law: " + "; ".join(
                   l for l in table if "->" in l))
+
+
+def check_hertz(args):
+    """model hertz with E, nu, e, f_s unchanged: nothing to scale, the parcel's impact is the
+    original's magnified (Hertz: k ~ E sqrt(R delta) ~ alpha at delta ~ alpha)."""
+    for label, vx, vz in IMPACTS:
+        o = impact_summary(wall_impact(args, 1.0, vx, vz, hertz=True)[0], 1.0)
+        rows_p, _, proc = wall_impact(args, ALPHA, vx, vz, hertz=True)
+        p = impact_summary(rows_p, ALPHA)
+        check(rel(p["vx"], o["vx"]) < 1e-3 and rel(p["vz"], o["vz"]) < 1e-3,
+              f"hertz, {label}: rebound equal: parcel ({p['vx']:.6f}, {p['vz']:.6f}), original "
+              f"({o['vx']:.6f}, {o['vz']:.6f}) m/s")
+        check(abs(p["contact_steps"] - ALPHA * o["contact_steps"]) <= 3,
+              f"hertz, {label}: contact time ratio {p['contact_steps'] / o['contact_steps']:.4f}")
+        check(rel(p["E"] / o["E"], ALPHA ** 3) < 5e-3,
+              f"hertz, {label}: E_shear ratio {p['E'] / o['E']:.4f} (alpha^3 = {ALPHA ** 3:g})")
+        check("coefficientFriction 1-1: 0.3 -> 0.3 - (alpha 3)" in proc.stdout and
+              "kn 1-1" not in proc.stdout,
+              f"hertz, {label}: only the friction is in the log's parcel law (nothing else to scale)")
 
 
 def check_restitution(args):
