@@ -55,7 +55,7 @@ constexpr HonouredModel kHonoured[] = {
 
 struct State {
   CoarseGrainingSettings settings;
-  std::set<std::string> logged;  // models and properties already reported since then
+  std::set<std::string> logged;  // models and properties reported since the registry's last init
   bool header = false;
 };
 

@@ -31,6 +31,8 @@ laws, and other erodem runs (ranks, restart).
                 an original keep the same trajectory and spin ratio (1e-9), the parcel's Magnus
                 lift alpha^3 the original's: fix cfd/frozen evaluates the originals' spin alpha
                 omega_p, torque alpha^4 (coarse_graining.h).
+  collisions    an elastic granular gas of the same kg as originals and as parcels (alpha 2, 3):
+                collisions per particle and s ratio 1/alpha (20 %, statistical), printed.
   insertion     particletemplate/sphere given the original's radius inserts parcels of radius
                 alpha r; the same mass of feed is alpha^3 fewer particles.
   mpi           the wall impacts on 2 ranks (the wall across the rank boundary) equal 1 rank.
@@ -445,6 +447,63 @@ run 2000
     check(magnus < 1e-9 and abs(ro[0][5]) > 0,
           f"Magnus lift of the parcel = alpha^3 x the original's ({rp[0][5]:.4e} vs "
           f"{ro[0][5]:.4e} N, to {magnus:.1e})")
+
+
+def check_collisions(args):
+    """Particle-particle collisions of the same kg of solids as originals and as parcels: an
+    elastic, frictionless granular gas (1 % solids by volume in a 50 mm periodic box, 1 mm
+    originals, velocities uniform in [-1, 1] m/s). Collisions/s = the time-averaged number of
+    contacts over the pair contact time (each contact lasts t_c = alpha pi sqrt(m/(2 k)) at e = 1).
+    Kinetic theory: per particle n sigma <v_rel> with n ~ 1/alpha^3 and sigma ~ alpha^2, so a
+    parcel collides 1/alpha as often as an original; per kg, parcel collisions fall as alpha^-4."""
+    d, rho, kn, box, phi = 1.0e-3, 2650.0, 2100.0, 0.05, 0.01
+    m0 = rho * math.pi / 6 * d ** 3
+    per_particle = {}
+    for alpha, t_run in ((1.0, 0.05), (2.0, 0.1), (3.0, 0.2)):
+        tc = alpha * math.pi * math.sqrt(0.5 * m0 / kn)
+        dt, steps = tc / 25, int(round(t_run / (tc / 25)))
+        script = (head(alpha).replace("boundary f f f", "boundary p p p") + f"""region box block 0 {box} 0 {box} 0 {box} units box
+create_box 1 box
+neighbor {0.5 * d} bin
+neigh_modify delay 0
+fix m1 all property/global kn peratomtypepair 1 {kn}
+fix m2 all property/global kt peratomtypepair 1 {kn}
+fix m3 all property/global gamman peratomtypepair 1 0.0
+fix m4 all property/global gammat peratomtypepair 1 0.0
+fix m5 all property/global coefficientFriction peratomtypepair 1 0.0
+pair_style gran model hooke/stiffness tangential history
+pair_coeff * *
+timestep {dt!r}
+fix pts all particletemplate/sphere 15485863 atom_type 1 density constant {rho} radius constant {0.5 * d}
+fix pdd all particledistribution/discrete 32452843 1 pts 1.0
+fix ins all insert/pack seed 49979687 distributiontemplate pdd insert_every once overlapcheck yes all_in yes vel uniform 0 0 0 1 1 1 region box mass_in_region {phi * box ** 3 * rho!r}
+fix integr all nve/sphere
+compute cn all contact/atom
+compute csum all reduce sum c_cn
+variable csum equal c_csum
+fix acc all ave/time 1 {steps} {steps} v_csum
+run 1
+run {steps}
+variable n equal count(all)
+variable m equal mass(all)
+variable c equal f_acc
+print "RESULT ${{n}} ${{m}} ${{c}}"
+""")
+        _, proc = run_erodem(args, script)
+        w = next(l for l in proc.stdout.splitlines() if l.startswith("RESULT ")).split()
+        n, mass, contacts = float(w[1]), float(w[2]), 0.5 * float(w[3])  # each contact twice
+        rate = contacts / tc
+        per_particle[alpha] = 2 * rate / n
+        print(f"     alpha {alpha:g}: {int(n)} particles ({mass * 1000:.3f} g): {rate:.4g} "
+              f"collisions/s, {rate / mass:.4g} per kg and s, {per_particle[alpha]:.2f} per "
+              "particle and s")
+    for alpha in (2.0, 3.0):
+        ratio = per_particle[alpha] / per_particle[1.0]
+        # statistical error: ~200 parcel collisions at alpha 3 (7 %)
+        check(abs(ratio * alpha - 1.0) < 0.2,
+              f"collisions per particle and s, alpha {alpha:g} / originals = {ratio:.3f} "
+              f"(1/alpha = {1 / alpha:.3f}: per kg of feed a parcel flow collides 1/alpha as "
+              "often, counted in originals' mass)")
 
 
 def check_insertion(args):
