@@ -8,5 +8,5 @@ foreach(check contact_law hertz restitution friction pair collisions free_flight
                    --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE}
                    --make-field $<TARGET_FILE:make_box_field>)
   set_tests_properties(plugins_coarse_graining_${check} PROPERTIES LABELS fast TIMEOUT 300
-                       ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
+                       ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}:${CMAKE_CURRENT_SOURCE_DIR}/../wear_siem")
 endforeach()

@@ -50,10 +50,12 @@ import subprocess
 import sys
 import tempfile
 
+# reference_contact (tests/plugins/wear_siem) and liggghts_log (tests/plugins) come from the
+# PYTHONPATH the ctest registration sets.
+import reference_contact as ref
+from liggghts_log import MPI_ENV, thermo
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "wear_siem"))
-import reference_contact as ref  # noqa: E402
-from liggghts_log import MPI_ENV, thermo  # noqa: E402
 
 STRIP = os.path.join(HERE, "..", "wear_siem", "strip.stl")
 
