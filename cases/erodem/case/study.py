@@ -26,6 +26,7 @@ import os
 
 from erodem.post.study_json import manifest_text, stamped  # noqa: F401  (manifest_text: Snakefile)
 
+from . import particle_shape
 from .params import CaseError, PARAMS, tomllib, validate
 from .stage_table import GAS_SECTIONS
 
@@ -137,13 +138,18 @@ def expand(path, profile):
         if values["particles.coarse_graining"] == 1.0:
             values["dem.cg_friction"] = 0   # no parcels, no friction rule: one run for both
         # the cap counts the originals' mass: every coarse-graining ratio runs the same kg/s
-        m_p = values["particles.density"] * math.pi / 6.0 * values["particles.diameter"] ** 3
+        m_p = particle_shape.mass(values)   # every shape has the mass of its sphere
         mass_flow = nominal if not rate or rate <= 0 else min(nominal, float(rate) * m_p)
         values["particles.mass_flow"] = mass_flow
         if name is None:
             name = "_".join(tag(k, values[k]) for k in ("particles.diameter", "gas.velocity"))
             if values["geometry.r_over_d"] != base_values["geometry.r_over_d"]:
                 name = tag("geometry.r_over_d", values["geometry.r_over_d"]) + "_" + name
+            # shape and drag law, where not the default (a sphere with Di Felice drag)
+            if values["particles.shape"] != "sphere":
+                name += "_" + values["particles.shape"]
+            if values["particles.drag"] != "difelice":
+                name += "_" + values["particles.drag"]
             if values["particles.coarse_graining"] != 1.0:   # parcels: cg3, cg3_fsqrt
                 name += "_" + tag("particles.coarse_graining", values["particles.coarse_graining"])
                 name += "_fsqrt" if values["dem.cg_friction"] else ""
