@@ -36,7 +36,8 @@ REPORTS = ("erodem-report", "erodem-penetration")
 PROFILE_KEYS = {"particle_rate", "fill_gas_transits"}    # profile entries that are not case keys
 # short run-name tags of the keys studies vary (others get the key's last part)
 TAGS = {"particles.diameter": ("d", 1e6), "gas.velocity": ("u", 1.0),
-        "geometry.r_over_d": ("rd", 1.0), "particles.mass_flow": ("mf", 1e6)}
+        "geometry.r_over_d": ("rd", 1.0), "particles.mass_flow": ("mf", 1e6),
+        "particles.coarse_graining": ("cg", 1.0)}
 
 
 def _fail(path, msg):
@@ -134,6 +135,9 @@ def expand(path, profile):
             # at least `transits` times the pipe length over the gas velocity
             values["dem.fill_time"] = max(values["dem.fill_time"],
                                           transits * pipe_length(values) / values["gas.velocity"])
+        if values["particles.coarse_graining"] == 1.0:
+            values["dem.cg_friction"] = 0   # no parcels, no friction rule: one run for both
+        # the cap counts the originals' mass: every coarse-graining ratio runs the same kg/s
         m_p = particle_shape.mass(values)   # every shape has the mass of its sphere
         mass_flow = nominal if not rate or rate <= 0 else min(nominal, float(rate) * m_p)
         values["particles.mass_flow"] = mass_flow
@@ -146,6 +150,9 @@ def expand(path, profile):
                 name += "_" + values["particles.shape"]
             if values["particles.drag"] != "difelice":
                 name += "_" + values["particles.drag"]
+            if values["particles.coarse_graining"] != 1.0:   # parcels: cg3, cg3_fsqrt
+                name += "_" + tag("particles.coarse_graining", values["particles.coarse_graining"])
+                name += "_fsqrt" if values["dem.cg_friction"] else ""
         for other in order:   # the same values under another name: one run
             if runs[other]["values"] == values:
                 return other
