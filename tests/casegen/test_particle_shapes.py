@@ -132,12 +132,13 @@ class Script(unittest.TestCase):
                                    dem_script.contact_settings(v0)["dt"], 1.0, places=12)
 
     def test_skin_against_the_bounding_diameter(self):
-        v = case(particles__shape="prolate", particles__aspect_ratio=2.0, dem__skin=200e-6)
+        v = case(particles__shape="prolate", particles__aspect_ratio=2.0, dem__skin=200e-6,
+                 particles__drag="holzer_sommerfeld")
         with self.assertRaises(CaseError) as e:
             stage_dem.check_values(v)
         self.assertIn("dem.skin = 0.0002: must be at least the bounding diameter", str(e.exception))
         stage_dem.check_values(case(particles__shape="prolate", particles__aspect_ratio=2.0,
-                                    dem__skin=240e-6))
+                                    dem__skin=240e-6, particles__drag="holzer_sommerfeld"))
         # a sphere is still measured against its diameter
         stage_dem.check_values(case(dem__skin=150e-6))
         # the insertion volume is at least 3 bounding diameters deep
@@ -154,6 +155,11 @@ class Script(unittest.TestCase):
                 stage_dem.check_values(case(**sets))
             self.assertIn("particles.aspect_ratio", str(e.exception))
             self.assertIn(words, str(e.exception))
+        # fix cfd/frozen refuses a sphere drag law on superquadrics: the case tool says so first
+        with self.assertRaises(CaseError) as e:
+            stage_dem.check_values(case(particles__shape="oblate", particles__aspect_ratio=0.7071))
+        self.assertIn("particles.drag = difelice is a sphere law; particles.shape = oblate needs "
+                      "particles.drag = holzer_sommerfeld", str(e.exception))
         for sets, words in (({"particles__shape": "cube"}, "particles.shape = 'cube'"),
                             ({"particles__blockiness": [1.5, 2.0]}, "particles.blockiness"),
                             ({"particles__drag": "stokes"}, "particles.drag = 'stokes'")):

@@ -120,4 +120,8 @@ def check(v):
     if shape == "oblate" and not ratio < 1.0:
         return (f"particles.aspect_ratio = {ratio!r}: an oblate ellipsoid needs c/a < 1 "
                 "(particles.shape = oblate; e.g. 0.7071)")
+    if shape != "sphere" and v["particles.drag"] == "difelice":
+        # fix cfd/frozen refuses a sphere drag law on superquadrics; say so before the dem stage
+        return (f"particles.drag = difelice is a sphere law; particles.shape = {shape} needs "
+                "particles.drag = holzer_sommerfeld (docs/fix_cfd_frozen.md)")
     return None
