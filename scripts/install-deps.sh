@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package erodem needs (build, run, tests, post-processing).
 # Safe to run any number of times: it asks apt only for what is missing.
+#   --cluster: also a single-node SLURM for the workflow's cluster tests (scripts/slurm-local.sh,
+#              ctest -L cluster, docs/study.md); a user's cluster has its own
 set -euo pipefail
 
 packages=(
@@ -16,6 +18,12 @@ packages=(
   python3-vtk9                      # post-processing: LIGGGHTS VTK mesh dumps (erodem.post)
   snakemake                         # batch studies
 )
+for arg in "$@"; do
+  case "$arg" in
+    --cluster) packages+=(slurm-wlm munge) ;;   # slurmctld, slurmd, clients; munged
+    *) echo "install-deps: error: unknown option '$arg' (allowed: --cluster)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

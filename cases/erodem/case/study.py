@@ -28,6 +28,7 @@ from erodem.post.study_json import manifest_text, stamped  # noqa: F401  (manife
 
 from .params import CaseError, PARAMS, tomllib, validate
 from .stage_table import GAS_SECTIONS
+from . import study_resources
 
 # the study's last step (erodem.post): the sweep report (findings 1-3, figures) or, for a
 # validation case, the penetration per mass of sand against bend angle
@@ -94,9 +95,11 @@ def _fmt_set(key, value):
     return f"{key}={value!r}" if not isinstance(value, str) else f"{key}={value}"
 
 
-def expand(path, profile):
+def expand(path, profile, tasks=None):
     """The study of `path` for `profile`: dict with runs, gas cases, sweeps, checks (the
-    study.json content, plus `sets` per run/gas case for `erodem-case new --set`)."""
+    study.json content, plus `sets` per run/gas case for `erodem-case new --set`).
+    tasks: MPI ranks per cfd/dem job; given, the result also holds `job_resources`
+    {rule: {gas or run name: {tasks, mem_mb, runtime}}} (study_resources; not in study.json)."""
     try:
         with open(path, encoding="utf-8") as f:
             raw = tomllib.loads(f.read())
@@ -105,8 +108,10 @@ def expand(path, profile):
     except tomllib.TOMLDecodeError as e:
         raise CaseError(f"{path}: not valid TOML: {e}")
     for sec in raw:
-        if sec not in ("study", "base", "profiles", "sweeps", "checks"):
-            _fail(path, f"unknown section [{sec}]; allowed: study, base, profiles, sweeps, checks")
+        if sec not in ("study", "base", "profiles", "sweeps", "checks", "resources"):
+            _fail(path, f"unknown section [{sec}]; allowed: study, base, profiles, sweeps, "
+                        "checks, resources")
+    study_resources.check_table(path, raw.get("resources", {}))
     st = raw.get("study", {})
     if "name" not in st or "template" not in st:
         _fail(path, "[study] needs name and template")
@@ -212,9 +217,18 @@ def expand(path, profile):
     report = st.get("report", "erodem-report")
     if report not in REPORTS:
         _fail(path, f"[study] report = '{report}' unknown; allowed: {', '.join(REPORTS)}")
-    return stamped({"name": st["name"], "title": st.get("title", st["name"]),
+    result = {"name": st["name"], "title": st.get("title", st["name"]),
                     "template": st["template"], "study_file": os.path.abspath(path),
                     "report": report, "profile": profile, "profile_values": prof,
                     "nominal_mass_flow_kg_s": nominal,
                     "gas": list(gas.values()), "runs": run_list, "sweeps": sweeps,
-                    "checks": checks})
+                    "checks": checks}
+    if tasks is not None:
+        table = raw.get("resources", {})
+        result["job_resources"] = {
+            "cfd": {g: study_resources.with_overrides(study_resources.cfd_estimate(
+                runs[gas[g]["runs"][0]]["values"], tasks), table, "cfd") for g in gas},
+            "dem": {n: study_resources.with_overrides(study_resources.dem_estimate(
+                runs[n]["values"], pipe_length(runs[n]["values"]), tasks), table, "dem")
+                for n in order}}
+    return stamped(result)
