@@ -6,12 +6,13 @@
 #   scripts/slurm-local.sh wait DIR    wait until the node is idle (default 60 s, SLURM_LOCAL_WAIT)
 #   scripts/slurm-local.sh stop DIR    cancel every job, stop the daemons
 #   scripts/slurm-local.sh env DIR     print the export line: eval "$(scripts/slurm-local.sh env DIR)"
-# The node is this host (`hostname -s`) with all its cores and memory, partition `compute`;
-# proctrack/linuxproc and task/none (no cgroups: containers seldom allow them), no accounting
-# (no slurmdbd: job states come from squeue/scontrol). Ports: SLURM_LOCAL_PORT (slurmctld) and
-# the next one (slurmd); default 16817. Exits non-zero with the daemon's log when one refuses.
+# The node is this host (`hostname -s`) with all its cores (or SLURM_LOCAL_CPUS) and memory,
+# partition `compute`; proctrack/linuxproc and task/none (no cgroups: containers seldom allow
+# them), no accounting (no slurmdbd: job states come from squeue/scontrol). Ports:
+# SLURM_LOCAL_PORT (slurmctld) and the next one (slurmd); default 16817. Exits non-zero with
+# the daemon's log when one refuses.
 set -euo pipefail
-usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 [ $# -eq 2 ] || usage
 cmd=$1
 mkdir -p "$2"
@@ -25,8 +26,11 @@ fail() { echo "slurm-local: error: $*" >&2; exit 1; }
 pid_alive() { [ -f "$1" ] && kill -0 "$(cat "$1")" 2>/dev/null; }
 
 write_conf() {
-  local port=${SLURM_LOCAL_PORT:-16817} cpus mem
-  cpus=$(nproc)
+  local port=${SLURM_LOCAL_PORT:-16817} cpus mem overrides=""
+  # SLURM_LOCAL_CPUS: declare more CPUs than the machine has (tests that hold a sleeping job
+  # beside an MPI job); slurmd then takes the node's figures from slurm.conf
+  cpus=${SLURM_LOCAL_CPUS:-$(nproc)}
+  [ "$cpus" -gt "$(nproc)" ] && overrides="SlurmdParameters=config_overrides"
   # leave 1 GB to the system; slurmd refuses a node that claims more than it has
   mem=$(( $(awk '/^MemTotal:/ {print int($2 / 1024)}' /proc/meminfo) - 1024 ))
   cat > "$conf" <<EOF
@@ -59,6 +63,7 @@ ReturnToService=2
 MinJobAge=600
 # a cancelled or timed-out job's processes get SIGTERM, then SIGKILL after 5 s
 KillWait=5
+$overrides
 NodeName=$node CPUs=$cpus RealMemory=$mem State=UNKNOWN
 PartitionName=compute Nodes=$node Default=YES MaxTime=INFINITE State=UP
 EOF

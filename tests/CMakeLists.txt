@@ -22,4 +22,5 @@ add_subdirectory(post)
 add_subdirectory(integration)
 add_subdirectory(dem)
 add_subdirectory(workflow)
+add_subdirectory(cluster)     # label cluster: the workflow through SLURM
 add_subdirectory(regression)  # change detectors beside the independent tests
