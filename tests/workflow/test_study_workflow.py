@@ -20,6 +20,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
 from erodem.case.params import CaseError
 from erodem.case.study import expand
+from erodem.case import study_resources
 from require import require_tools, require_programs
 
 TINY = os.path.join(HERE, "tiny_study.toml")
@@ -94,6 +95,49 @@ class Expand(unittest.TestCase):
         self.assertAlmostEqual(fills["d150_u15.24"], 0.39174, places=4)
         self.assertEqual(fills["d150_u30.48"], 0.2)
 
+    def test_job_resources_estimated_and_overridden(self):
+        # estimates (erodem/case/study_resources.py): the dem run time grows with the particle
+        # count and falls with the tasks; the study file's [resources] replaces them per rule
+        s = expand(os.path.join(REPO, "cases", "ubend", "spheres.toml"), "paper", tasks=8)
+        dem, cfd = s["job_resources"]["dem"], s["job_resources"]["cfd"]
+        self.assertNotIn("job_resources", expand(TINY, "quick"))   # not in study.json
+        self.assertEqual(set(dem), {r["name"] for r in s["runs"]})
+        self.assertEqual(set(cfd), {g["name"] for g in s["gas"]})
+        self.assertEqual({r["tasks"] for r in list(dem.values()) + list(cfd.values())}, {8})
+        # 60 um needs 4x the steps of 150 um and ~16x the particles (docs/study.md "Cost")
+        self.assertGreater(dem["d60_u30.48"]["runtime"], 10 * dem["d150_u30.48"]["runtime"])
+        four = expand(os.path.join(REPO, "cases", "ubend", "spheres.toml"), "paper", tasks=2)
+        r2, r8 = four["job_resources"]["dem"]["d150_u30.48"]["runtime"] - 5, \
+            dem["d150_u30.48"]["runtime"] - 5
+        self.assertAlmostEqual(r2 / r8, 4.0, delta=0.05)            # 4x the ranks: 1/4 the time
+        # the particles-in-flight estimate against the measured 4,986 at 150 um, 30.48 m/s,
+        # full feed (docs/study.md "Feed cap"), pipe centre line L = 2 x 0.82 + pi x 3.25 x 0.041 m
+        length = 2 * 0.82 + math.pi * 3.25 * 0.041
+        n = study_resources.particles_in_flight(
+            {"particles.density": RHO_P, "particles.diameter": 150e-6,
+             "particles.mass_flow": NOMINAL, "gas.velocity": 30.48}, length)
+        self.assertAlmostEqual(n / 4986, 1.0, delta=0.1)
+        with tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False) as f:
+            f.write(read(TINY) + "\n[resources]\ndem = { runtime = 77, tasks = 3 }\n")
+        try:
+            over = expand(f.name, "quick", tasks=2)["job_resources"]
+        finally:
+            os.remove(f.name)
+        est = expand(TINY, "quick", tasks=2)["job_resources"]
+        for run, r in over["dem"].items():
+            self.assertEqual((r["runtime"], r["tasks"], r["mem_mb"]),
+                             (77, 3, est["dem"][run]["mem_mb"]))
+        self.assertEqual(over["cfd"], est["cfd"])
+
+    def test_bad_resources(self):
+        head = ('[study]\nname = "x"\ntemplate = "ubend"\n[profiles.quick]\n[[sweeps]]\n'
+                'name = "s"\nvary = "particles.diameter"\nvalues = [1e-4]\n[resources]\n')
+        self._bad(head + "post = { runtime = 5 }\n", "[resources] post: unknown rule; allowed: cfd, dem")
+        self._bad(head + "dem = { time = 5 }\n", "[resources] dem.time: unknown; allowed: tasks, mem_mb, runtime")
+        self._bad(head + "dem = { runtime = 0 }\n", "[resources] dem.runtime = 0: must be an integer >= 1")
+        self._bad(head + 'dem = { runtime = "1h" }\n', "[resources] dem.runtime = '1h'")
+        self._bad(head + "dem = 5\n", "[resources] dem: expected a table")
+
     def _bad(self, text, expect):
         with tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False) as f:
             f.write(text)
@@ -115,6 +159,7 @@ class Expand(unittest.TestCase):
         self._bad(head, "no runs")
         self._bad('[study]\nname = "x"\n', "[study] needs name and template")
         self._bad(head + sweep + "[extras]\n", "unknown section [extras]")
+        self._bad(head + sweep + "[extras]\n", "allowed: study, base, profiles, sweeps, checks, resources")
 
 
 class Workflow(unittest.TestCase):
