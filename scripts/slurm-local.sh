@@ -59,8 +59,9 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core_Memory
 SchedulerType=sched/backfill
 ReturnToService=2
-# finished jobs stay visible to scontrol for 10 min (the workflow's status script asks it)
-MinJobAge=600
+# finished jobs stay visible to scontrol for an hour (the workflow's status script and the
+# tests ask it; there is no accounting database)
+MinJobAge=3600
 # a cancelled or timed-out job's processes get SIGTERM, then SIGKILL after 5 s
 KillWait=5
 $overrides

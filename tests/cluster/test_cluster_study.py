@@ -52,13 +52,31 @@ def setUpModule():
     if os.environ.get("ERODEM_TEST_SLURM") != "site":
         require_programs("slurmctld", "slurmd", "munged")
         _slurm_dir = os.path.join(_tmp, "slurm")
-        env = dict(os.environ, SLURM_LOCAL_CPUS=str(os.cpu_count() + 1))
+        env = dict(os.environ, SLURM_LOCAL_CPUS=str(os.cpu_count() + 1),
+                   SLURM_LOCAL_PORT=str(free_port_pair()))
         r = subprocess.run(["bash", os.path.join(REPO, "scripts", "slurm-local.sh"), "start",
                             _slurm_dir], capture_output=True, text=True, env=env)
         # a SLURM that does not start is a failure in CI (CI=true), a skip elsewhere
         require(r.returncode == 0, f"scripts/slurm-local.sh start failed:\n{r.stdout}{r.stderr}")
         os.environ["SLURM_CONF"] = os.path.join(_slurm_dir, "slurm.conf")
     _stub = start_stub()
+
+
+def free_port_pair():
+    """A port p with p and p + 1 free on this machine (slurmctld, slurmd): tests of several
+    checkouts may run at once."""
+    import random
+    import socket
+    for _ in range(100):
+        p = random.randrange(20000, 30000)
+        try:
+            for q in (p, p + 1):
+                with socket.socket() as s:
+                    s.bind(("", q))
+            return p
+        except OSError:
+            continue
+    raise RuntimeError("no two free ports in 20000-30000")
 
 
 def tearDownModule():
@@ -161,7 +179,8 @@ class TinyStudyThroughSlurm(unittest.TestCase):
         seen = {}
         for slurm_id in ids.values():
             rec = job_record(slurm_id)
-            rule = rec.get("JobName", "").split(".")[1]
+            self.assertIn("JobName", rec, f"SLURM job {slurm_id} no longer known to scontrol")
+            rule = rec["JobName"].split(".")[1]
             seen.setdefault(rule, []).append(rec)
         self.assertEqual(len(seen.get("cfd", [])), 2, seen.keys())   # one solve per gas case
         self.assertEqual(len(seen.get("dem", [])), 3, seen.keys())

@@ -167,8 +167,9 @@ class Resume(unittest.TestCase):
             self.assertTrue(all(n % 50 == 0 for n in steps), steps)   # dem.gas_every = 50
             with open(os.path.join(dem, "mass_balance.json")) as f:
                 whole = json.load(f)
-            # stopped after a wall-time file: resumes from it to the same end
-            k = steps.index(by_wall[len(by_wall) // 2])
+            # stopped after a wall-time file (the last: the shortest rerun): resumes from it
+            # to the same end
+            k = steps.index(by_wall[-1])
             step = self.stop_after_restart(k)
             rc, out = du.case_tool("run", self.case, "--np", "2", "--until", "dem", cwd=self.tmp)
             self.assertEqual(rc, 0, out[-3000:])
