@@ -4,12 +4,11 @@
 #                independent counts exact, particles lost through a hole cut in the wall counted
 #   bad_params: named errors for bad [particles]/[dem] values
 #   resume: a stopped dem stage resumes from its restart files
-# Timeout 900 s: test_resume took 150 s at load ~9 and 256 s at load ~13 on the shared 2 cores
-# before its wall-time restart test (two more dem runs) was added; over 600 s at load ~23.
+# Timeout 600 s: test_resume took 150 s at load ~9 and 256 s at load ~13 on the shared 2 cores.
 set(ERODEM_DEM_TESTS test_contact_calibration test_small_ubend test_bad_params test_resume)
 foreach(t IN LISTS ERODEM_DEM_TESTS)
   add_test(NAME dem_${t} COMMAND ${ERODEM_PYTHON} -m unittest -v ${t}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(dem_${t} PROPERTIES LABELS fast TIMEOUT 900
+  set_tests_properties(dem_${t} PROPERTIES LABELS fast TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${ERODEM_PYTHONPATH}:${ERODEM_TEST_SUPPORT}:${CMAKE_CURRENT_SOURCE_DIR};ERODEM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
 endforeach()

@@ -140,49 +140,6 @@ class Resume(unittest.TestCase):
         self.assertEqual(len(glob.glob(os.path.join(self.case, "dem", "wear_*.csv"))),
                          len(glob.glob(os.path.join(self.straight, "wear_*.csv"))))
 
-    def test_3_wall_time_interval(self):
-        # restart files also every 0.2 s of wall time (dem.restart_walltime), on gas-force
-        # steps, beside those of the step interval; a run stopped after one resumes from it
-        path = os.path.join(self.case, "case.toml")
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
-        with open(path, "w", encoding="utf-8") as f:
-            f.write(re.sub(r"^(restart_interval = .*)$", r"\1\nrestart_walltime = 0.2", text,
-                           count=1, flags=re.M))
-        try:
-            rc, out = du.case_tool("run", self.case, "--np", "2", "--until", "dem", cwd=self.tmp)
-            self.assertEqual(rc, 0, out[-3000:])
-            self.assertNotIn("resuming", out)    # another script: a fresh run
-            dem = os.path.join(self.case, "dem")
-            steps = sorted(n for p in glob.glob(os.path.join(dem, "restart", "dem_*.restart"))
-                           for n in [step_of(p)] if n is not None)
-            with open(os.path.join(dem, "in.dem")) as f:
-                every = int(re.search(r"restart_by_steps equal \"\(floor\(step/(\d+)\)", f.read()).group(1))
-            by_steps = [n for n in steps if n % every == 0]
-            by_wall = [n for n in steps if n % every]
-            # the step interval's files as before (the first is the earliest: the speed is
-            # known only from then on), and at least two more by the wall clock
-            self.assertEqual(by_steps[0], steps[0], steps)
-            self.assertGreaterEqual(len(by_wall), 2, (steps, every))
-            self.assertTrue(all(n % 50 == 0 for n in steps), steps)   # dem.gas_every = 50
-            with open(os.path.join(dem, "mass_balance.json")) as f:
-                whole = json.load(f)
-            # stopped after a wall-time file (the last: the shortest rerun): resumes from it
-            # to the same end
-            k = steps.index(by_wall[-1])
-            step = self.stop_after_restart(k)
-            rc, out = du.case_tool("run", self.case, "--np", "2", "--until", "dem", cwd=self.tmp)
-            self.assertEqual(rc, 0, out[-3000:])
-            self.assertIn(f"resuming the stopped run at step {step}", out)
-            with open(os.path.join(dem, "mass_balance.json")) as f:
-                resumed = json.load(f)
-            self.assertTrue(resumed["balanced"], resumed)
-            self.assertEqual(resumed["inserted"], whole["inserted"])
-            self.assertEqual(resumed["time_s"], whole["time_s"])
-        finally:
-            with open(path, "w", encoding="utf-8") as f:
-                f.write(text)
-
 
 class ResetTime(unittest.TestCase):
     SCRIPT = """atom_style granular

@@ -55,9 +55,6 @@ DEM_PARAMS = [
      "simulated time between particle dumps (dump custom id x y z vx vy vz radius) in the wear window, 0 for none"),
     ("dem.restart_interval", "float", 0.01, "s", "> 0", _pos,
      "simulated time between restart files (a stopped run resumes from the latest: docs/dem_stage.md)"),
-    ("dem.restart_walltime", "float", 1800.0, "s", ">= 0 (0: off)", _nonneg,
-     "wall-clock time between restart files as well (estimated from the run's speed; a job "
-     "stopped by a cluster's time limit loses at most about this much: docs/dem_stage.md)"),
     ("dem.thermo_interval", "float", 0.001, "s", "> 0", _pos,
      "simulated time between progress lines"),
     ("dem.gas", "int", 1, "-", "0 or 1", lambda v: v in (0, 1),

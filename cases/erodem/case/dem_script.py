@@ -150,33 +150,6 @@ def box_faces_stl(v, bounds):
     return "\n".join(lines) + "\n"
 
 
-def restart_variables(every, unit, walltime):
-    """The lines behind `restart v_restart_next`, evaluated after each restart file (and at the
-    start of a run) for the step of the next one: the next multiple of `every` (the simulated
-    time interval) or, sooner, the steps the run makes in `walltime` seconds at its speed since
-    the `run` began (thermo `elapsed` steps in `cpu` seconds of wall time), on a multiple of
-    `unit` (gas-force steps: a resume from there is the same run) and at least one `unit` on.
-    A job stopped by a time limit so loses at most about `walltime` of work.
-    Every rank must find the same step (writing a restart file is collective), but each has its
-    own clock: the wall time is the largest over the ranks, a reduction (max) of an atom-style
-    variable of `cpu`, so without atoms (the start of the fill) only the step interval counts,
-    and so at the start of a run (elapsed = 0). LIGGGHTS 3.8's formulas have no two-argument
-    min/max (those are compute reductions): comparisons, 1 or 0, select instead."""
-    wall_n = f"floor(elapsed*{_g(walltime)}/(c_restart_wall+1.0e-9)/{unit})"
-    by_wall = (f"(floor(step/{unit})+(c_restart_wall>0)*(elapsed>0)*(v_restart_wall_n"
-               f"+(v_restart_wall_n<1))+((c_restart_wall<=0)||(elapsed<=0))*{every // unit})"
-               f"*{unit}")
-    return [
-        "variable restart_cpu atom cpu",
-        "compute restart_wall all reduce max v_restart_cpu",
-        f'variable restart_by_steps equal "(floor(step/{every})+1)*{every}"',
-        f'variable restart_wall_n equal "{wall_n}"',
-        f'variable restart_by_wall equal "{by_wall}"',
-        'variable restart_next equal "(v_restart_by_steps<v_restart_by_wall)*v_restart_by_steps'
-        '+(v_restart_by_steps>=v_restart_by_wall)*v_restart_by_wall"',
-    ]
-
-
 # --- the script ---------------------------------------------------------------------------
 
 def build(v, bend, bounds, resume_step=None):
@@ -333,14 +306,7 @@ def build(v, bend, bounds, resume_step=None):
     add(f"dump dmesh all mesh/gran/VTK {out_every} wall_*.vtk siem_energy siem_volume "
         "siem_impacts siem_rate siem_mass_rate" + (" stress wear" if v["dem.finnie"] > 0 else "")
         + " wall")
-    if v["dem.restart_walltime"] > 0:
-        # every restart_every steps or about every dem.restart_walltime s of wall time
-        for line in restart_variables(restart_every, v["dem.gas_every"] if v["dem.gas"] else 1,
-                                      v["dem.restart_walltime"]):
-            add(line)
-        add("restart v_restart_next restart/dem_*.restart   # the stage resumes from the latest (docs/dem_stage.md)")
-    else:
-        add(f"restart {restart_every} restart/dem_*.restart   # the stage resumes from the latest (docs/dem_stage.md)")
+    add(f"restart {restart_every} restart/dem_*.restart   # the stage resumes from the latest (docs/dem_stage.md)")
     add("")
     if v["dem.particle_dump_interval"] > 0:
         # particle snapshots (tracks, speed per sector) only in the wear window: the fill's

@@ -155,8 +155,24 @@ def step_of(path):
     return int(m.group(1)) if m else None
 
 
+_INSERTION_END = re.compile(r"particles \(mass \S+\) within (\d+) steps")
+
+
+def insertion_end(dem_dir):
+    """The step by which fix insert/stream has fed its whole mass, from its INFO line in the
+    stopped run's logs (the smallest, should a resumed run count from its own start), or None.
+    LIGGGHTS 3.8 refuses to resume the fix from a restart file written after it: "'start' step
+    can not be before current step"."""
+    ends = []
+    for log in glob.glob(os.path.join(dem_dir, "log*.dem")):
+        with open(log, encoding="utf-8", errors="replace") as f:
+            ends += [int(m.group(1)) for m in _INSERTION_END.finditer(f.read())]
+    return min(ends) if ends else None
+
+
 def resume_point(dem_dir, script, total_steps):
-    """Step of the latest restart file of an unfinished run of this very script, or None."""
+    """Step of the latest restart file of an unfinished run of this very script from which it
+    can go on (before the feed's end: insertion_end), or None."""
     try:
         with open(os.path.join(dem_dir, RUN_RECORD), encoding="utf-8") as f:
             record = json.load(f)
@@ -166,6 +182,8 @@ def resume_point(dem_dir, script, total_steps):
         return None
     steps = [step_of(p) for p in glob.glob(os.path.join(dem_dir, RESTART_DIR, "dem_*.restart"))]
     steps = [n for n in steps if n is not None and 0 < n < total_steps]
+    end = insertion_end(dem_dir)
+    steps = [n for n in steps if end is None or n < end]
     return max(steps) if steps else None
 
 
