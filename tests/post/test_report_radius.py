@@ -210,6 +210,21 @@ class RadiusFlips(unittest.TestCase):
             self.assertEqual(v.verdict, "not decided")
             self.assertIn(names[1], v.reasons[0])
 
+    def test_runs_without_wear_in_the_bend_still_give_a_report(self):
+        # a short run (the workflow's tiny study) has wear files but no worn patch: the report
+        # says so in place of the life maps instead of failing
+        saved = rf.BG
+        rf.BG = 0.0
+        try:
+            with tempfile.TemporaryDirectory() as root:
+                build(root, (0.0, 0.0, 0.0))
+                path, _ = make_report(root)
+                with open(path, encoding="utf-8") as fh:
+                    md = fh.read()
+        finally:
+            rf.BG = saved
+        self.assertIn("no run has a bend patch with a finite life", md)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -157,6 +157,7 @@ def life_maps_figure(out, name, title, rds, lives):
     rds = [d for d in rds if getattr(lives.get(d.run.name), "res", None) is not None]
     if not rds:
         return Figure(name, title, note="no run with wear data")
+
     panels, cols = [], [[] for _ in range(5)]
     for d in rds:
         res = lives[d.run.name].res
@@ -172,6 +173,10 @@ def life_maps_figure(out, name, title, rds, lives):
         for c, v in zip(cols, ([d.run.name] * len(idx), d.wear.tri[m], loc.bend_angle_deg[m],
                                loc.circumferential_angle_deg[m], life)):
             c.extend(v)
+    # a short run may have wear files but no worn patch in the bend: no life to colour by
+    if not any(np.any(np.isfinite(p[3]) & (p[3] > 0)) for p in panels):
+        return Figure(name, title, note="no run has a bend patch with a finite life (no wear "
+                                        "in the bend in the runs' windows)")
     png, csv = os.path.join(out, f"{name}.png"), os.path.join(out, f"{name}.csv")
     write_csv(csv, ["run", "tri", "bend_angle_deg", "circumferential_angle_deg", "patch_life_s"],
               cols, {"life": "allowed loss x thickness / patch rate at the paper's mass flow; "
