@@ -516,18 +516,23 @@ void FixWallGranFacetMerge::resolve_particle(int iMesh, const Candidate* first, 
   }
 }
 
+void FixWallGranFacetMerge::wall_velocity(TriMesh* mesh, const Candidate& c, double* v_wall) {
+  // The mesh's node velocities (moving meshes) interpolated at the contact; 0 for a fixed mesh.
+  v_wall[0] = v_wall[1] = v_wall[2] = 0.0;
+  auto* v_mesh = mesh->prop().getElementProperty<LAMMPS_NS::MultiVectorContainer<double, 3, 3>>("v");
+  if (!v_mesh) return;
+  double*** v = v_mesh->begin();
+  for (int d = 0; d < 3; ++d)
+    v_wall[d] = c.bary[0] * v[c.triangle][0][d] + c.bary[1] * v[c.triangle][1][d] +
+                c.bary[2] * v[c.triangle][2][d];
+}
+
 void FixWallGranFacetMerge::resolve(int iMesh, const Candidate& c, double* history) {
   // One contact through the stock contact model, with the inputs the stock loop gives it.
   LAMMPS_NS::FixMeshSurface* fix_mesh = FixMesh_list_[iMesh];
   TriMesh* mesh = fix_mesh->triMesh();
-  double v_wall[3] = {0.0, 0.0, 0.0};
-  auto* v_mesh = mesh->prop().getElementProperty<LAMMPS_NS::MultiVectorContainer<double, 3, 3>>("v");
-  if (v_mesh) {
-    double*** v = v_mesh->begin();
-    for (int d = 0; d < 3; ++d)
-      v_wall[d] = c.bary[0] * v[c.triangle][0][d] + c.bary[1] * v[c.triangle][1][d] +
-                  c.bary[2] * v[c.triangle][2][d];
-  }
+  double v_wall[3];
+  wall_velocity(mesh, c, v_wall);
   LIGGGHTS::ContactModels::SurfacesIntersectData& s = sidata_;
   s.is_wall = true;
   s.radi = atom->radius ? atom->radius[c.particle] : r0_;
@@ -544,14 +549,8 @@ void FixWallGranFacetMerge::resolve_superquadric(int iMesh, const Candidate& c, 
   // One contact through the surface superquadric adapter, with triangle_contact's geometry.
   LAMMPS_NS::FixMeshSurface* fix_mesh = FixMesh_list_[iMesh];
   TriMesh* mesh = fix_mesh->triMesh();
-  double v_wall[3] = {0.0, 0.0, 0.0};
-  auto* v_mesh = mesh->prop().getElementProperty<LAMMPS_NS::MultiVectorContainer<double, 3, 3>>("v");
-  if (v_mesh) {
-    double*** v = v_mesh->begin();
-    for (int d = 0; d < 3; ++d)
-      v_wall[d] = c.bary[0] * v[c.triangle][0][d] + c.bary[1] * v[c.triangle][1][d] +
-                  c.bary[2] * v[c.triangle][2][d];
-  }
+  double v_wall[3];
+  wall_velocity(mesh, c, v_wall);
   SuperquadricWallContact contact;
   for (int d = 0; d < 3; ++d) {
     contact.n[d] = c.normal[d];

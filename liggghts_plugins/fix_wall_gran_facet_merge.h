@@ -93,6 +93,7 @@ private:
   void collect_candidates(int iMesh);
   void collect_superquadric_candidates(int iMesh);
   void resolve_particle(int iMesh, const Candidate* first, int n);
+  static void wall_velocity(LAMMPS_NS::TriMesh* mesh, const Candidate& c, double* v_wall);
   void resolve(int iMesh, const Candidate& c, double* history);
   void resolve_superquadric(int iMesh, const Candidate& c, double* history);
   void post_force_superquadric_plane();
