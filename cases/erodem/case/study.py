@@ -226,6 +226,7 @@ def expand(path, profile, tasks=None):
             "diameter_m": v["particles.diameter"], "gas_velocity_m_s": v["gas.velocity"],
             "r_over_d": v["geometry.r_over_d"], "mass_flow_kg_s": r["mass_flow"],
             "rate_scale": nominal / r["mass_flow"],
+            "coarse_graining": v["particles.coarse_graining"], "cg_friction": v["dem.cg_friction"],
             "fill_time_s": v["dem.fill_time"], "wear_time_s": v["dem.wear_time"]})
     report = st.get("report", "erodem-report")
     if report not in REPORTS:

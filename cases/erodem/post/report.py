@@ -24,6 +24,7 @@ from .post import write_csv
 from .report_figures import (SCALE_NOTE, Figure, extrados_figure, map_figure, paper_core_hours,
                              run_time_figure, sector_speed_figure, spectra_figure, totals_figure,
                              tracks_figure)
+from .report_cg import ALPHA, cg_section_lines, fig16, fig17, finding5
 from .report_findings import SIGMA, decide
 from .report_findings import compare as compare_values
 from .report_life import life_maps_figure, life_section_lines, run_life
@@ -98,6 +99,8 @@ def figures(study, data, out, lives=None, curves=None):
                                       "gas velocity (m/s)"))
             t11, n11 = f"mean particle speed per 3-deg sector, {title}", f"fig11_sector_speed{sfx}"
             figs.append(optional(sector_speed_figure, n11, t11, out, n11, t11, rds, sw.vary))
+        elif sw.vary == ALPHA:
+            pass    # Figs. 16 and 17 below, once for the study's alpha sweeps
         elif sw.vary == RADIUS:
             figs.append(extrados_figure(out, f"radius_extrados{sfx}", ext, rds, sw.vary))
             t_s = f"extrados wear rate vs bend angle and vs distance s/D, {title}"
@@ -109,6 +112,9 @@ def figures(study, data, out, lives=None, curves=None):
                                      f"wall life maps, {title}", rds, lives))
         n10, t10 = f"fig10_impact_spectra_{sw.name}", f"impact spectra per zone, {title}"
         figs.append(optional(spectra_figure, n10, t10, out, n10, t10, rds))
+    if study.sweep(ALPHA) is not None:
+        figs.append(fig16(out, study, data))
+        figs.append(fig17(out, study, data))
     base = data.get(study.base_run)
     if base is not None:
         t8 = f"particle tracks, {base.run.name}"
@@ -296,7 +302,7 @@ def markdown(study, data, verdicts, figs, gas, out, tables, lives=None, curves=N
                  + ("" if d.has_wear else f" ({d.note})") + " |")
     L += ["", ("## Findings of the paper (docs/model.md), decided from the numbers"
                if all(v.finding <= 3 for v in verdicts) else
-               "## Findings, decided from the numbers (1-3: the paper's, docs/model.md; 4: "
+               "## Findings, decided from the numbers (1-3, 5: the paper's, docs/model.md; 4: "
                "bend radius)"), ""]
     L += findings_lines(verdicts)
     L += ["", "## Per run: zone peaks, total wear rate, impacts, window, run time", "",
@@ -307,6 +313,7 @@ def markdown(study, data, verdicts, figs, gas, out, tables, lives=None, curves=N
     if lives is not None:
         L += life_section_lines(data, lives, _f)
     L += radius_section_lines(study, data, lives or {}, curves or {}, gas)
+    L += cg_section_lines(study, data, _f)
     if study.checks:
         L += ["## Checks", "", "Scaled to the paper's feed, against the first run of each "
               "check:", ""] + check_lines(study, data) + [""]
@@ -382,6 +389,16 @@ def markdown(study, data, verdicts, figs, gas, out, tables, lives=None, curves=N
           "batch-means s.e.) against R/D ascending; supported = strict; partly = loose or no "
           "s.e.; else not supported. The extrados peak in equal s/D bins and the total are "
           "shown with their own trend tests but do not decide.",
+          "- F5, coarse-graining sweeps (alpha = 1, 2, 3 per parcel friction rule): a coarse run "
+          "is equivalent to alpha 1 when, in every zone, the ratio of the zone peak and of the "
+          f"zone mean has its 90 % confidence interval (delta-method s.e., Welch t, TOST at "
+          f"5 % per side) inside 1 ± 0.1 and no extrados bin differs after Holm's correction "
+          "(family-wise 5 %); it differs when an interval lies wholly outside the margin or Holm "
+          "flags a bin; else undecided (too few impacts). A friction rule reproduces alpha 1 "
+          "when all its coarse runs are equivalent. Speed-up (core-s per simulated s, alpha 1 / "
+          "largest alpha, same study) holds from 20x (half the paper's 40x). Supported = a rule "
+          "reproduces and the speed-up holds; partly = one of them, wear decided; not decided "
+          "= no rule reproduces and one is undecided; else not supported.",
           "- Wall life: refused (no number) when the hot spot's relative s.e. exceeds 0.2; "
           "lives are relative unless the flow pressure is calibrated (never in a study here).",
           "- Trend test: strict = every successive difference the claimed way and first-to-last "
@@ -408,6 +425,8 @@ def make_report(study_dir, out=None, bin_deg=binning.DEFAULT_BIN_DEG,
     if rds is not None:
         curves = {d.run.name: s_curve(d, band_deg) for d in rds}
         verdicts.append(finding4(study, data, lives, curves))
+    if study.sweep(ALPHA) is not None:
+        verdicts.append(finding5(study, data))
     figs, gas = figures(study, data, out, lives, curves)
     tables = write_tables(study, data, out)
     with open(os.path.join(out, "findings.json"), "w", encoding="utf-8") as f:

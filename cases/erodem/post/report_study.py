@@ -21,7 +21,8 @@ SIZE, VELOCITY = "diameter_m", "gas_velocity_m_s"
 # `vary` may name the run attribute or the erodem-case key it comes from (erodem.case.study
 # writes the case key).
 VARY_ALIASES = {"particles.diameter": SIZE, "gas.velocity": VELOCITY,
-                "geometry.r_over_d": "r_over_d", "particles.mass_flow": "mass_flow_kg_s"}
+                "geometry.r_over_d": "r_over_d", "particles.mass_flow": "mass_flow_kg_s",
+                "particles.coarse_graining": "coarse_graining"}
 # rate_scale given and nominal/mass_flow may differ by this much (rounding in the manifest).
 _SCALE_REL_TOL = 1e-3
 
@@ -36,6 +37,8 @@ class Run:
     r_over_d: float
     mass_flow_kg_s: float
     rate_scale: float
+    coarse_graining: float = 1.0   # alpha: parcels of alpha^3 originals (1 = originals)
+    cg_friction: int = 0           # parcel friction: 0 f_s unchanged, 1 f_s / sqrt(alpha)
 
 
 @dataclass
@@ -94,6 +97,17 @@ def _list(d, key, where, required=True):
     return v
 
 
+def _case_value(r, key, case_key, default, where):
+    """A run's number given as `key`, else from its `sets` ("case_key=value", erodem.case.study),
+    else the default."""
+    if key in r:
+        return _num(r, key, where, positive=False)
+    for item in r.get("sets", []) or []:
+        if isinstance(item, str) and item.startswith(case_key + "="):
+            return _num({key: item.split("=", 1)[1]}, key, f"{where}: sets", positive=False)
+    return default
+
+
 def load_study(study_dir):
     """Read and check STUDY/study.json; errors are one-line PostErrors naming file and key."""
     study_dir = os.path.abspath(str(study_dir))
@@ -135,7 +149,11 @@ def load_study(study_dir):
                          diameter_m=_num(r, "diameter_m", where),
                          gas_velocity_m_s=_num(r, "gas_velocity_m_s", where),
                          r_over_d=_num(r, "r_over_d", where, required=False),
-                         mass_flow_kg_s=mass_flow, rate_scale=scale)
+                         mass_flow_kg_s=mass_flow, rate_scale=scale,
+                         coarse_graining=_case_value(r, "coarse_graining",
+                                                     "particles.coarse_graining", 1.0, where),
+                         cg_friction=int(_case_value(r, "cg_friction", "dem.cg_friction", 0,
+                                                     where)))
     if not runs:
         raise PostError(f"{path}: 'runs' is empty")
     sweeps = []
