@@ -12,6 +12,7 @@
 #include "fix_property_atom.h"
 #include "fix_wall_gran.h"
 #include "fix_wall_gran_facet_merge.h"
+#include "force.h"
 #include "physics/siem.h"
 #include "physics/vec3.h"
 #include "scalar_container.h"
@@ -199,6 +200,9 @@ void MeshModuleSiem::record_impact(int ip, int iTri, const Vec3& n, const Vec3& 
   // force of this contact (it begins in this step), so v is the velocity the particle arrives
   // with, up to half a step of the other forces (gravity, gas).
   const double* x = atom->x[ip];
+  // A parcel's impact stands for alpha^3 originals' (docs/command_coarsegraining.md): impact
+  // counts and spectra weight the row by it. Force::cg is the factor `coarsegraining` sets.
+  const double alpha = force->cg(atom->type[ip]);
   const double row[ImpactRecord::kSize] = {
       current_time(),
       static_cast<double>(atom->tag[ip]),
@@ -207,6 +211,7 @@ void MeshModuleSiem::record_impact(int ip, int iTri, const Vec3& n, const Vec3& 
       n[0], n[1], n[2],
       v_rel[0], v_rel[1], v_rel[2],
       atom->radius != nullptr ? atom->radius[ip] : 0.0,
+      alpha * alpha * alpha,
   };
   impact_rows_.insert(impact_rows_.end(), std::begin(row), std::end(row));
 }

@@ -95,9 +95,10 @@ bool write_impacts_csv(const std::string& path, const ImpactsFileInfo& info,
                "speed_m_s: its magnitude; normal_speed_m_s: its component along n (> 0 "
                "towards the wall); tangential_speed_m_s: magnitude of the rest [m/s]; "
                "angle_deg: atan2(normal, tangential) [deg] (90 head-on, 0 grazing); radius_m "
-               "[m]\n");
+               "[m]; weight: originals the particle stands for (alpha^3 under "
+               "coarsegraining, 1 without)\n");
   std::fprintf(out, "time_s,particle,tri,x_m,y_m,z_m,nx,ny,nz,vx_m_s,vy_m_s,vz_m_s,speed_m_s,"
-                    "normal_speed_m_s,tangential_speed_m_s,angle_deg,radius_m\n");
+                    "normal_speed_m_s,tangential_speed_m_s,angle_deg,radius_m,weight\n");
   for (const double* r : rows) {
     const double* n = r + ImpactRecord::kNormal;
     const double* v = r + ImpactRecord::kVelocity;
@@ -109,10 +110,11 @@ bool write_impacts_csv(const std::string& path, const ImpactsFileInfo& info,
     const double* p = r + ImpactRecord::kPoint;
     std::fprintf(out,
                  "%.12g,%ld,%ld,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,"
-                 "%.12g,%.12g,%.12g,%.12g\n",
+                 "%.12g,%.12g,%.12g,%.12g,%.12g\n",
                  r[ImpactRecord::kTime], static_cast<long>(r[ImpactRecord::kParticle]),
                  static_cast<long>(r[ImpactRecord::kTriangle]), p[0], p[1], p[2], n[0], n[1], n[2],
-                 v[0], v[1], v[2], speed, v_n, v_t, angle, r[ImpactRecord::kRadius]);
+                 v[0], v[1], v[2], speed, v_n, v_t, angle, r[ImpactRecord::kRadius],
+                 r[ImpactRecord::kWeight]);
   }
   bool ok = std::ferror(out) == 0;
   if (std::fclose(out) != 0) ok = false;

@@ -11,7 +11,7 @@ namespace erodem::plugins {
 
 // First line of each file, exactly (readers check the name and version).
 constexpr const char* kTrianglesSchema = "# schema: erodem.wear_siem.triangles 2";
-constexpr const char* kImpactsSchema = "# schema: erodem.wear_siem.impacts 2";
+constexpr const char* kImpactsSchema = "# schema: erodem.wear_siem.impacts 3";
 
 // Columns of a per-triangle row as gathered: id, cx, cy, cz, nx, ny, nz, area, E, impacts.
 constexpr int kTriangleColumns = 10;

@@ -14,7 +14,10 @@ struct ImpactRecord {
   static constexpr int kNormal = 6;    // delta/|delta|, into the wall, 3 components
   static constexpr int kVelocity = 9;  // v - v_wall of the particle centre [m/s], 3 components
   static constexpr int kRadius = 12;   // particle radius [m]
-  static constexpr int kSize = 13;
+  static constexpr int kWeight = 13;   // originals the particle stands for: alpha^3 of its type
+                                       // under coarsegraining, 1 without
+  static constexpr int kSize = 14;
+  static constexpr int kSizeWithoutWeight = 13;  // rows of restart format 2
 };
 
 // One row of a triangle's accumulated state, for restart and output (global triangle id).

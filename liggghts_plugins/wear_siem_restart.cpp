@@ -7,6 +7,7 @@ namespace erodem::plugins {
 
 namespace {
 constexpr int kFormatNoImpacts = 1;
+constexpr int kFormatNoWeight = 2;  // impact rows of ImpactRecord::kSizeWithoutWeight doubles
 constexpr int kTotalsColumns = 3; // id, E_shear, impacts
 } // namespace
 
@@ -30,7 +31,7 @@ std::vector<double> encode_wear_siem_restart(const WearSiemRestart& data) {
 
 WearSiemRestart decode_wear_siem_restart(const double* list, int n_meshes) {
   const int format = static_cast<int>(list[0]);
-  if (format != kWearSiemRestartFormat && format != kFormatNoImpacts)
+  if (format != kWearSiemRestartFormat && format != kFormatNoImpacts && format != kFormatNoWeight)
     throw std::runtime_error("restart data has an unknown format (" + std::to_string(list[0]) +
                              ")");
   const int stored = static_cast<int>(list[1]);
@@ -53,10 +54,16 @@ WearSiemRestart decode_wear_siem_restart(const double* list, int n_meshes) {
   data.last_impacts_time = list[pos++];
   data.written_time = list[pos++];
   data.written_step = list[pos++];
+  const size_t stored_size = format == kFormatNoWeight ? ImpactRecord::kSizeWithoutWeight
+                                                        : ImpactRecord::kSize;
   for (int m = 0; m < n_meshes; ++m) {
-    const size_t n_values = static_cast<size_t>(list[pos++]) * ImpactRecord::kSize;
-    data.impact_rows[m].assign(list + pos, list + pos + n_values);
-    pos += n_values;
+    const size_t n_stored = static_cast<size_t>(list[pos++]);
+    std::vector<double>& rows = data.impact_rows[m];
+    rows.reserve(n_stored * ImpactRecord::kSize);
+    for (size_t r = 0; r < n_stored; ++r, pos += stored_size) {
+      rows.insert(rows.end(), list + pos, list + pos + stored_size);
+      if (stored_size < ImpactRecord::kSize) rows.push_back(1.0);  // originals: weight 1
+    }
   }
   return data;
 }

@@ -4,7 +4,8 @@
 // Layout: format, number of meshes, then per mesh: triangle count, (id, E_shear, impacts) per
 // triangle; then (format 2) the time of the last impacts file, the simulated time and the step at
 // which the restart file was written, and per mesh: the number of impact rows not yet written,
-// then the rows (ImpactRecord::kSize doubles each). Format 1 (no impact data) is still read.
+// then the rows (ImpactRecord::kSize doubles each). Formats 1 (no impact data) and 2 (impact rows
+// without the weight column, read as weight 1) are still read.
 #pragma once
 
 #include <stdexcept>
@@ -23,7 +24,7 @@ struct WearSiemRestart {
   std::vector<std::vector<double>> impact_rows;         // per mesh, ImpactRecord rows
 };
 
-constexpr int kWearSiemRestartFormat = 2;
+constexpr int kWearSiemRestartFormat = 3;
 
 std::vector<double> encode_wear_siem_restart(const WearSiemRestart& data);
 

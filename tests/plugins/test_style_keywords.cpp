@@ -132,10 +132,11 @@ TEST(WearSiemRestart, RoundTripAndFormat1) {
   std::vector<double> row(ImpactRecord::kSize, 0.0);
   row[ImpactRecord::kTime] = 0.3;
   row[ImpactRecord::kParticle] = 42;
+  row[ImpactRecord::kWeight] = 27.0;  // a parcel of alpha 3
   data.impact_rows = {row, {}};
   const std::vector<double> buffer = encode_wear_siem_restart(data);
-  // format, 2 meshes, 2 rows x 3 + count, 1 row x 3 + count, 3 times, (1 + 13) + (1 + 0)
-  EXPECT_EQ(buffer.size(), 2u + 7u + 4u + 3u + 14u + 1u);
+  // format, 2 meshes, 2 rows x 3 + count, 1 row x 3 + count, 3 times, (1 + 14) + (1 + 0)
+  EXPECT_EQ(buffer.size(), 2u + 7u + 4u + 3u + 15u + 1u);
   const WearSiemRestart back = decode_wear_siem_restart(buffer.data(), 2);
   ASSERT_EQ(back.totals.size(), 2u);
   EXPECT_EQ(back.totals[0][0].id, 3);
@@ -154,7 +155,14 @@ TEST(WearSiemRestart, RoundTripAndFormat1) {
   EXPECT_FALSE(old.has_impacts);
   EXPECT_EQ(old.totals[0][0].id, 9);
   EXPECT_DOUBLE_EQ(old.totals[0][0].impacts, 3.0);
-  const double unknown[] = {3, 1};
+  // format 2: impact rows without the weight column, read as weight 1 (originals)
+  std::vector<double> format2 = {2, 1, 0, 0.1, 0.2, 20, 1};
+  for (int c = 0; c < ImpactRecord::kSizeWithoutWeight; ++c) format2.push_back(c + 0.5);
+  const WearSiemRestart v2 = decode_wear_siem_restart(format2.data(), 1);
+  ASSERT_EQ(v2.impact_rows[0].size(), static_cast<size_t>(ImpactRecord::kSize));
+  EXPECT_DOUBLE_EQ(v2.impact_rows[0][ImpactRecord::kRadius], 12.5);
+  EXPECT_DOUBLE_EQ(v2.impact_rows[0][ImpactRecord::kWeight], 1.0);
+  const double unknown[] = {4, 1};
   EXPECT_THROW(decode_wear_siem_restart(unknown, 1), std::runtime_error);
 }
 

@@ -18,12 +18,14 @@ import numpy as np
 
 import fixtures as fx
 from erodem.post import PostError
-from erodem.post.impacts import COLUMNS, read_impact_csv
+from erodem.post.impacts import COLUMNS as ALL_COLUMNS
+from erodem.post.impacts import read_impact_csv
 from erodem.post.post import read_csv_table
 from erodem.post.spectra import impact_spectra, write_spectra
 from require import require_tools
 
 BEND = fx.default_bend()
+COLUMNS = ALL_COLUMNS[:-1]   # version 1-2 files: no `weight` column (version 3: test_parcel_weights)
 R, A = BEND["bend_radius"], 0.5 * BEND["diameter"]
 
 
@@ -265,9 +267,10 @@ class BadInput(unittest.TestCase):
                              ("# schema: erodem.wear_siem.triangles 2",
                               r"x\.csv:1: schema 'erodem.wear_siem.triangles' is not "
                               r"'erodem.wear_siem.impacts'"),
-                             ("# schema: erodem.wear_siem.impacts 3",
-                              r"x\.csv:1: erodem.wear_siem.impacts version 3 is not one this "
-                              r"erodem reads \(1 to 2\)")):
+                             ("# schema: erodem.wear_siem.impacts 3", None),
+                             ("# schema: erodem.wear_siem.impacts 4",
+                              r"x\.csv:1: erodem.wear_siem.impacts version 4 is not one this "
+                              r"erodem reads \(1 to 3\)")):
             with open(p, "w") as f:
                 f.write(first + "\n" + text)
             if error:
@@ -279,6 +282,30 @@ class BadInput(unittest.TestCase):
             np.testing.assert_array_equal(got.speed, v1.speed)
             np.testing.assert_array_equal(got.angle, v1.angle)
             self.assertEqual((got.window_start, got.window_end), (v1.window_start, v1.window_end))
+
+    def test_parcel_weights(self):
+        """Version 3 rows carry `weight` (alpha^3 per parcel of coarse graining): a parcel of
+        alpha 3 (weight 27) and an original (1) in zone 1 count 28 impacts over 2 rows, 28 per s
+        in a 1 s window, one speed bin holding 27 and one 1; the mean speed is the originals':
+        (27 x 10 + 1 x 4) / 28 m/s. A weight below 1 is refused by name."""
+        p = self.path("w.csv")
+        rows = [impact_row(30.0, 0.0, 10.0, 30.0) + [27.0], impact_row(40.0, 0.0, 4.0, 30.0) + [1.0]]
+        write_impacts(p, rows, 0.0, 1.0, header=ALL_COLUMNS)
+        with open(p) as f:
+            text = f.read()
+        with open(p, "w") as f:
+            f.write("# schema: erodem.wear_siem.impacts 3\n" + text)
+        bend = os.path.join(self.tmp.name, "bend.json")
+        fx.write_bend_json(bend, BEND)
+        z = zone(impact_spectra([("w", [p])], bend, quiet=True), 0, 0)
+        self.assertEqual((z["impacts"], z["rows"]), (28, 2))
+        self.assertAlmostEqual(z["impacts_per_s"], 28.0)
+        self.assertEqual(sorted(v for v in z["speed"]["impacts"] if v), [1, 27])
+        self.assertAlmostEqual(z["mean_speed_m_s"], (27 * 10.0 + 4.0) / 28)
+        with open(p, "w") as f:
+            f.write(text.replace(",27\n", ",0.5\n"))
+        with self.assertRaisesRegex(PostError, r"w\.csv:\d+: weight = 0.5 must be >= 1"):
+            read_impact_csv(p)
 
     def test_run_errors(self):
         a, b, f = self.path("a.csv"), self.path("b.csv"), self.path("fill.csv")

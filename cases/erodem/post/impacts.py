@@ -1,16 +1,18 @@
 """Reader for the per-impact CSV written by `fix wear/siem ... impacts impacts_*.csv`.
 
 File format (docs/post.md, "Input: impact CSV"): from version 2 on the first line is
-`# schema: erodem.wear_siem.impacts 2` (a file without it is version 1, the same layout
-otherwise); `# key = value` comment lines with at least
+`# schema: erodem.wear_siem.impacts N` (a file without it is version 1, the same layout
+otherwise; version 3 adds the last column `weight`); `# key = value` comment lines with at least
 window_start_s and window_end_s (s; the sub-window the file covers), optionally mesh, time and
 impacts (the row count), then the header row
     time_s,particle,tri,x_m,y_m,z_m,nx,ny,nz,vx_m_s,vy_m_s,vz_m_s,speed_m_s,normal_speed_m_s,
-    tangential_speed_m_s,angle_deg,radius_m
+    tangential_speed_m_s,angle_deg,radius_m[,weight]
 and one row per particle-wall impact (a contact that begins): contact point x, unit normal n from
 the particle centre into the wall, particle velocity v relative to the wall at the first contact
 step, speed = |v|, normal speed = v.n >= 0, tangential speed = |v - (v.n) n| and
-angle = atan2(normal, tangential) in deg (90 head-on, 0 grazing).
+angle = atan2(normal, tangential) in deg (90 head-on, 0 grazing); weight = the originals the
+particle stands for (alpha^3 for a parcel of `coarsegraining`, 1 for originals and in files
+without the column): impact counts, rates and histograms count originals (sum of weights).
 The fix writes v.n signed: a contact can begin while the centre moves away from the wall (7 of
 174,000 rows in the U-bend quick study: a particle knocked against the wall by another, or touching the
 neighbouring facet of a concave wall while it rebounds from the first). Such receding contacts
@@ -35,7 +37,7 @@ IMPACT_SCHEMA = "erodem.wear_siem.impacts"   # the schema line of version 2 (wea
 
 COLUMNS = ("time_s", "particle", "tri", "x_m", "y_m", "z_m", "nx", "ny", "nz", "vx_m_s",
            "vy_m_s", "vz_m_s", "speed_m_s", "normal_speed_m_s", "tangential_speed_m_s",
-           "angle_deg", "radius_m")
+           "angle_deg", "radius_m", "weight")
 # Columns the spectra need; the others are carried along when present.
 REQUIRED = ("x_m", "y_m", "z_m", "speed_m_s", "normal_speed_m_s", "angle_deg")
 MESH_KEYS = ("mesh", "mesh_id", "meshid")
@@ -61,6 +63,7 @@ class Impacts:
     angle: np.ndarray          # deg, 0 grazing .. 90 head-on
     time: np.ndarray           # s (NaN when the file has no time_s column)
     particle: np.ndarray       # particle id (-1 when absent)
+    weight: np.ndarray         # originals per row: alpha^3 for a parcel, 1 (also when absent)
     window_start: float        # s (of the first window for a run)
     window_end: float          # s (of the last window for a run)
     duration: float            # s, summed length of the distinct windows
@@ -119,7 +122,9 @@ def read_impact_csv(path):
     rows = [r for r, keep in zip(rows, approaching) if keep]
     speed, vn, ang = data["speed_m_s"], data["normal_speed_m_s"], data["angle_deg"]
     slack = _SPEED_REL_TOL * speed + 1e-12
+    weight = data.get("weight", np.ones(len(rows)))
     checks = ((vn > speed + slack, "normal_speed_m_s", "exceeds speed_m_s"),
+              (~(weight >= 1.0), "weight", "must be >= 1 (alpha^3 of a parcel, 1 for originals)"),
               ((ang < -_ANGLE_TOL_DEG) | (ang > 90 + _ANGLE_TOL_DEG), "angle_deg",
                "must lie in [0, 90] deg"))
     if "time_s" in data:
@@ -131,13 +136,14 @@ def read_impact_csv(path):
     for mask, name, what in checks:
         if np.any(mask):
             j = int(np.argmax(mask))
-            raise PostError(f"{path}:{rows[j][0]}: {name} = {data[name][j]:.10g} {what}")
+            bad_value = weight[j] if name == "weight" else data[name][j]
+            raise PostError(f"{path}:{rows[j][0]}: {name} = {bad_value:.10g} {what}")
     n = len(rows)
     return Impacts(source=path, point=np.column_stack([data["x_m"], data["y_m"], data["z_m"]]),
                    speed=speed, normal_speed=np.maximum(vn, 0.0), angle=np.clip(ang, 0.0, 90.0),
                    time=data.get("time_s", np.full(n, np.nan)),
                    particle=data["particle"].astype(np.int64) if "particle" in data
-                   else np.full(n, -1, dtype=np.int64),
+                   else np.full(n, -1, dtype=np.int64), weight=weight,
                    window_start=t0, window_end=t1, duration=t1 - t0,
                    mesh=next((meta[k] for k in MESH_KEYS if k in meta), "mesh"), meta=meta,
                    receding=receding)
@@ -171,7 +177,8 @@ def join(parts):
     return Impacts(source=", ".join(p.source for p in parts),
                    point=np.vstack([p.point for p in parts]), speed=cat("speed"),
                    normal_speed=cat("normal_speed"), angle=cat("angle"), time=cat("time"),
-                   particle=cat("particle"), window_start=ordered[0][0].window_start,
+                   particle=cat("particle"), weight=cat("weight"),
+                   window_start=ordered[0][0].window_start,
                    window_end=ordered[-1][0].window_end,
                    duration=sum(ws[0].duration for ws in ordered), n_windows=len(ordered),
                    window=np.concatenate([np.full(len(p), index[id(p)], dtype=np.int64)

@@ -7,6 +7,8 @@ zone 1 = 20-60, zone 2 = 80-130, zone 3 = 150-180 deg), by default within the ex
 |phi| <= band/2. Per run and zone:
     impacts per second in a bin = impacts in the bin / window (s)   (runs of any window compare)
     fraction of a bin           = impacts in the bin / impacts in the zone
+where impacts are the originals' (each row counts its `weight`, alpha^3 for a parcel of
+coarse graining; `rows` counts the rows themselves),
 with histograms of the impact speed |v| (m/s) and angle (deg; 90 head-on), means and medians.
 Writes NAME.csv (long format), NAME_summary.csv and NAME.png; `impact_spectra()` returns the
 numbers for a report generator.
@@ -64,13 +66,21 @@ def check_zones(zones, bend_angle_deg):
     return out
 
 
-def _histogram(x, edges):
+def _count(x):
+    """A sum of weights: an int when whole (originals, integer alpha), else a float."""
+    x = float(x)
+    return int(round(x)) if abs(x - round(x)) < 1e-9 * max(1.0, abs(x)) else x
+
+
+def _histogram(x, edges, w):
     i = binning._bin_index(np.asarray(x, float), edges)
-    return np.bincount(i[i >= 0], minlength=len(edges) - 1)
+    return np.bincount(i[i >= 0], weights=np.asarray(w, float)[i >= 0], minlength=len(edges) - 1)
 
 
-def _stats(x):
-    return (float(np.mean(x)), float(np.median(x))) if len(x) else (math.nan, math.nan)
+def _stats(x, w):
+    """Mean over the originals (weights), median over the rows."""
+    return ((float(np.average(x, weights=w)), float(np.median(x))) if len(x)
+            else (math.nan, math.nan))
 
 
 def _rate_sem(imp, mask):
@@ -79,7 +89,8 @@ def _rate_sem(imp, mask):
     K = imp.n_windows
     if K < 2:
         return math.nan
-    rates = np.bincount(imp.window[mask], minlength=K) / np.asarray(imp.window_lengths)
+    rates = (np.bincount(imp.window[mask], weights=imp.weight[mask], minlength=K)
+             / np.asarray(imp.window_lengths))
     return float(np.std(rates, ddof=1) / math.sqrt(K))
 
 
@@ -150,22 +161,25 @@ def impact_spectra(runs, bend=None, zones=DEFAULT_ZONES, band_deg=binning.DEFAUL
     for label, files, imp, n_bend, masks in per_run:
         zrows = []
         for k, ((lo, hi), m) in enumerate(zip(zones, masks), start=1):
-            n = int(np.sum(m))
+            w = imp.weight[m]
+            n = _count(np.sum(w))
             row = {"zone": f"zone {k}", "theta_lo_deg": lo, "theta_hi_deg": hi, "impacts": n,
-                   "impacts_per_s": n / imp.duration,
+                   "rows": int(np.sum(m)), "impacts_per_s": n / imp.duration,
                    "impacts_per_s_sem": _rate_sem(imp, m)}
-            row["mean_speed_m_s"], row["median_speed_m_s"] = _stats(imp.speed[m])
-            row["mean_angle_deg"], row["median_angle_deg"] = _stats(imp.angle[m])
-            row["mean_normal_speed_m_s"] = _stats(imp.normal_speed[m])[0]
+            row["mean_speed_m_s"], row["median_speed_m_s"] = _stats(imp.speed[m], w)
+            row["mean_angle_deg"], row["median_angle_deg"] = _stats(imp.angle[m], w)
+            row["mean_normal_speed_m_s"] = _stats(imp.normal_speed[m], w)[0]
             for q, x, edges in (("speed", imp.speed[m], speed_edges),
                                 ("angle", imp.angle[m], angle_edges)):
-                h = _histogram(x, edges)
-                row[q] = {"impacts": h.tolist(), "impacts_per_s": (h / imp.duration).tolist(),
+                h = _histogram(x, edges, w)
+                row[q] = {"impacts": [_count(v) for v in h],
+                          "impacts_per_s": (h / imp.duration).tolist(),
                           "fraction": (h / n if n else np.full(len(h), math.nan)).tolist(),
-                          "outside": int(n - h.sum())}
+                          "outside": _count(n - h.sum())}
             zrows.append(row)
         out_runs.append({"label": label, "files": list(files), "window_s": imp.duration,
-                         "sub_windows": imp.n_windows, "impacts_total": len(imp),
+                         "sub_windows": imp.n_windows,
+                         "impacts_total": _count(np.sum(imp.weight)), "rows_total": len(imp),
                          "receding_left_out": imp.receding,
                          "impacts_in_bend": n_bend, "zones": zrows})
     return {"zones": [{"zone": f"zone {k}", "theta_lo_deg": lo, "theta_hi_deg": hi}

@@ -27,6 +27,8 @@ from .errors import PostError
 # it is version 1 (written before the line existed); the layout of versions 1 and 2 is the same.
 WEAR_SCHEMA = "erodem.wear_siem.triangles"
 FIX_CSV_VERSION = 2          # the newest version of the fix's CSV files this reader knows
+# ... per schema where it differs: impacts version 3 adds the column `weight` (alpha^3 per parcel)
+FIX_CSV_VERSIONS = {"erodem.wear_siem.impacts": 3}
 _SCHEMA_LINE = re.compile(r"#\s*schema\s*:")
 
 COLUMNS = ("tri", "cx_m", "cy_m", "cz_m", "nx", "ny", "nz", "area_m2", "E_shear_J", "W_m3",
@@ -101,7 +103,8 @@ def _columns(rows, idx, names, path):
 
 def schema_version(line, path, schema):
     """Version of a fix CSV from its first line: N for `# schema: <schema> N` (1 <= N <=
-    FIX_CSV_VERSION), 1 for a file without the line; a PostError naming the file otherwise."""
+    FIX_CSV_VERSIONS / FIX_CSV_VERSION), 1 for a file without the line; a PostError naming the
+    file otherwise."""
     if not _SCHEMA_LINE.match(line.strip()):
         return 1
     words = line.strip().split(":", 1)[1].split()
@@ -111,9 +114,10 @@ def schema_version(line, path, schema):
     name, version = words[0], int(words[1])
     if name != schema:
         raise PostError(f"{path}:1: schema {name!r} is not {schema!r}: not this kind of file")
-    if not 1 <= version <= FIX_CSV_VERSION:
+    newest = FIX_CSV_VERSIONS.get(schema, FIX_CSV_VERSION)
+    if not 1 <= version <= newest:
         raise PostError(f"{path}:1: {schema} version {version} is not one this erodem reads "
-                        f"(1 to {FIX_CSV_VERSION}); update erodem")
+                        f"(1 to {newest}); update erodem")
     return version
 
 

@@ -161,7 +161,7 @@ WEAR_FIX = (f"fix wear all wear/siem mesh wall flow_pressure {FLOW_PRESSURE!r} k
 IMPACTS_OPTION = " impacts impacts_*.csv"
 IMPACTS_HEADER = ["time_s", "particle", "tri", "x_m", "y_m", "z_m", "nx", "ny", "nz", "vx_m_s",
                   "vy_m_s", "vz_m_s", "speed_m_s", "normal_speed_m_s", "tangential_speed_m_s",
-                  "angle_deg", "radius_m"]
+                  "angle_deg", "radius_m", "weight"]
 
 
 def wear_fix(every, impacts=False, start=None):
@@ -612,7 +612,7 @@ def check_impacts(args):
     meta, header, _ = files[steps]
     with open(os.path.join(workdir, "impacts_%d.csv" % steps)) as f:
         schema, title = f.readline().rstrip("\n"), f.readline().strip()
-    check(schema == "# schema: erodem.wear_siem.impacts 2" and
+    check(schema == "# schema: erodem.wear_siem.impacts 3" and
           title == "# erodem fix wear/siem impacts: one row per particle-wall impact (a contact "
           "that begins)" and header == IMPACTS_HEADER and meta["mesh"] == "wall",
           "impacts file: schema line first, then the title line, mesh line and header row as "
@@ -669,6 +669,7 @@ def check_impacts(args):
               f"{label}: contact point ({r['x_m']:.9g}, {r['y_m']:.9g}, {r['z_m']:.3g}) under "
               f"the centre, on the plane z = 0 within one step's overlap ({e['vn'] * DT:.2g} m)")
         check(rel(r["radius_m"], RADIUS) < 1e-12, f"{label}: radius_m = {r['radius_m']:g}")
+        check(r["weight"] == 1.0, f"{label}: weight = {r['weight']:g} (no coarse graining)")
         check(int(r["tri"]) == e["tri"] and wear[e["tri"]]["impacts"] == 1,
               f"{label}: tri {int(r['tri'])} = the triangle whose wear row has impacts = 1")
 
