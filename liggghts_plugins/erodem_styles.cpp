@@ -5,7 +5,9 @@
 
 #include "command_coarsegraining.h"
 #include "command_reset_time.h"
+#include "command_run.h"
 #include "command_set.h"
+#include "command_write_restart.h"
 #include "compute_erotate_superquadric.h"
 #include "fix_cfd_frozen.h"
 #include "fix_wall_gran_facet_merge.h"
@@ -36,6 +38,11 @@ const std::vector<StyleEntry>& plugin_styles() {
                                           "superquadric (docs/atom_style_superquadric.md)"),
       command_style<CommandCoarsegraining>("coarsegraining", "parcels of alpha^3 originals: "
                                            "LIGGGHTS-PFM's command (docs/command_coarsegraining.md)"),
+      command_override<CommandRun>("run", "stock run; a coarse-grained run's restart files carry "
+                                          "its alpha (docs/command_coarsegraining.md)"),
+      command_override<CommandWriteRestart>(
+          "write_restart", "stock write_restart; with the alpha of coarsegraining "
+                           "(docs/command_coarsegraining.md)"),
       command_style<CommandResetTime>("reset_time", "set the simulated time of the current step, "
                                                     "e.g. after read_restart (docs/erodem.md)"),
   };

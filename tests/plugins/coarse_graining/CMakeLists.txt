@@ -2,7 +2,7 @@
 # cfd/frozen with the per-type alpha): parcels vs originals, the reference contact integration of
 # ../wear_siem/reference_contact.py, analytic values. See check_coarse_graining.py.
 foreach(check contact_law hertz restitution friction pair collisions free_flight spin insertion mpi
-              restart errors)
+              restart restart_alpha errors)
   add_test(NAME plugins_coarse_graining_${check}
            COMMAND ${ERODEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_coarse_graining.py ${check}
                    --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE}

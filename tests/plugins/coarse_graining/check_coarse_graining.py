@@ -11,7 +11,7 @@ tests/plugins/wear_siem/reference_contact.py, the analytic damped oscillator, di
 laws, and other erodem runs (ranks, restart).
 
   contact_law   one wall impact (sticking 45 deg, gross sliding 9.5 deg) at alpha = 3 vs the
-                original, friction unchanged: rebound velocity equal (1e-4), contact time ratio
+                original, friction unchanged: the impacts file's row weight 27 (parcel) and 1; rebound velocity equal (1e-4), contact time ratio
                 alpha (one step), impulse ratio alpha^3, E_shear ratio alpha^3 (0.5 %); the
                 original's E_shear vs the reference (1 %); the log's table of the parcel law; the
                 set diameter of the original gives the parcel's mass alpha^3 m.
@@ -38,11 +38,15 @@ laws, and other erodem runs (ranks, restart).
   mpi           the wall impacts on 2 ranks (the wall across the rank boundary) equal 1 rank.
   restart       a run split by write_restart/read_restart in mid-contact equals the straight run
                 (1e-6; the original's restart deviates as much).
+  restart_alpha a restart file written at alpha 3 on 2 ranks, resumed on 2 ranks: another alpha,
+                no coarsegraining command or another friction rule refused by name, the same
+                alpha runs and writes the record on; an originals' file is warned about.
   errors        bad input refused by name: alpha < 1, not the first command, per_type with too few
                 values, two parcel alphas in one contact, create_atoms and
                 rolling friction under coarse graining; model_check warn runs them with a warning.
 """
 import argparse
+import glob
 import math
 import os
 import shutil
@@ -150,7 +154,7 @@ timestep {DT!r}
 
 WALL = f"""fix wall all mesh/surface file {STRIP} type 1
 fix wg all wall/gran model hooke/stiffness tangential history mesh n_meshes 1 meshes wall
-fix wear all wear/siem mesh wall flow_pressure 1e9 file wear_*.csv every {{steps}}
+fix wear all wear/siem mesh wall flow_pressure 1e9 file wear_*.csv every {{steps}} impacts impacts_*.csv
 """
 
 TAIL = """fix integr all nve/sphere
@@ -221,10 +225,20 @@ def reference_impact(alpha, vx, vz, mu, kn, kt, gamma_n, t_end, h=1.0e-9):
 IMPACTS = (("sticking (45 deg)", 1.0, -1.0), ("gross sliding (9.5 deg)", 3.0, -0.5))
 
 
+def impact_weights(workdir):
+    """The `weight` column of the run's impacts files (fix wear/siem ... impacts)."""
+    from erodem.post.impacts import read_impacts
+    files = sorted(glob.glob(os.path.join(workdir, "impacts_*.csv")))
+    return list(read_impacts(files, quiet=True).weight) if files else []
+
+
 def check_contact_law(args):
     for label, vx, vz in IMPACTS:
-        rows_o, _, _ = wall_impact(args, 1.0, vx, vz)
-        rows_p, _, proc = wall_impact(args, ALPHA, vx, vz)
+        rows_o, dir_o, _ = wall_impact(args, 1.0, vx, vz)
+        rows_p, dir_p, proc = wall_impact(args, ALPHA, vx, vz)
+        w_o, w_p = impact_weights(dir_o), impact_weights(dir_p)
+        check(w_o == [1.0] and w_p == [ALPHA ** 3],
+              f"{label}: the impact row carries the weight alpha^3: parcel {w_p}, original {w_o}")
         o, p = impact_summary(rows_o, 1.0), impact_summary(rows_p, ALPHA)
         check(rel(p["m"], ALPHA ** 3 * MASS) < 1e-9,
               f"{label}: set diameter of the original gives the parcel mass alpha^3 m "
@@ -569,6 +583,64 @@ def check_restart(args):
         check(dev_p < 1e-6 and dev_p <= max(dev_o, 1e-9) * 10,
               f"{label}: restart in mid-contact (step {split}): parcel's E_shear and rebound "
               f"within {dev_p:.1e} of the straight run (original: {dev_o:.1e})")
+
+
+def resume(args, workdir, alpha, extra_cg="", procs=2, steps=50, restart="split.restart",
+           write=None):
+    """The second script of a split run: `coarsegraining` for alpha (none for 1), read_restart,
+    the same contact law and wall, `steps` steps (and write_restart `write`). Returns proc."""
+    text = (head(alpha, extra_cg) + f"atom_modify map array\nread_restart {restart}\n"
+            "newton off\ncommunicate single vel yes\n"
+            f"neighbor {0.5 * max(alpha, ALPHA) * RADIUS!r} bin\nneigh_modify delay 0\n"
+            + CONTACT.format(gamman=GAMMA_WALL) + WALL.format(steps=steps)
+            + TAIL.format(steps=steps) + (f"write_restart {write}\n" if write else ""))
+    text = text.replace("atom_style granular\n", "").replace("boundary f f f\n", "") \
+               .replace("units si\n", "")
+    with open(os.path.join(workdir, "in.resume"), "w") as f:
+        f.write(text)
+    cmd = [args.erodem, "-in", "in.resume", "-log", "log.resume"]
+    if procs > 1:
+        cmd = [args.mpirun, "-np", str(procs)] + cmd
+    return subprocess.run(cmd, cwd=workdir, env=dict(os.environ, **MPI_ENV), capture_output=True,
+                          text=True, errors="replace", timeout=300)
+
+
+def first_error(proc):
+    lines = [l for l in (proc.stdout + proc.stderr).splitlines() if l.strip()]
+    return next((l for l in lines if l.startswith("ERROR")), "")
+
+
+def check_restart_alpha(args):
+    """A restart file written at alpha 3 (2 ranks) carries alpha and the friction rule: resumed
+    on 2 ranks, another alpha, no coarsegraining command, or another friction rule are refused by
+    name; the same alpha runs (and its own restart carries the record on); a file written without
+    coarse graining gets a warning under coarsegraining."""
+    vx, vz = IMPACTS[0][1], IMPACTS[0][2]
+    # split before the impact: the restart is written after 300 steps of approach
+    _, workdir, _ = wall_impact(args, ALPHA, vx, vz, procs=2, split=300)
+    for alpha, extra, words, label in (
+            (2.0, "", ["coarsegraining", "alpha per type 3", "gives 2"], "another alpha"),
+            (1.0, "", ["coarsegraining", "alpha per type 3", "no coarsegraining command"],
+             "no coarsegraining command"),
+            (ALPHA, " friction sqrt_alpha", ["coarsegraining", "friction unchanged",
+                                             "friction sqrt_alpha"], "another friction rule")):
+        proc = resume(args, workdir, alpha, extra)
+        err = first_error(proc)
+        check(proc.returncode != 0 and all(w in err for w in words),
+              f"restart at alpha 3, resumed with {label} on 2 ranks: refused: {err}")
+    proc = resume(args, workdir, ALPHA, write="again.restart")
+    check(proc.returncode == 0 and "Resetting global state of Fix erodem_coarsegraining" in
+          proc.stdout, f"resumed with alpha 3 on 2 ranks: runs, the record read (exit "
+          f"{proc.returncode})")
+    proc = resume(args, workdir, 2.0, restart="again.restart")
+    check(proc.returncode != 0 and "alpha per type 3" in first_error(proc),
+          "the resumed run's own restart file carries alpha 3 on: " + first_error(proc))
+    # originals' restart (no record) under coarsegraining 3: warned, not refused
+    _, workdir_o, _ = wall_impact(args, 1.0, vx, vz, procs=2, split=300)
+    proc = resume(args, workdir_o, ALPHA)
+    check(proc.returncode == 0 and "holds no coarse-graining record" in proc.stdout,
+          f"a restart file without a record, resumed with coarsegraining 3: warned (exit "
+          f"{proc.returncode})")
 
 
 def expect_error(args, script, words, label, files=()):
