@@ -11,6 +11,7 @@
 #include "atom_vec_superquadric.h"
 #include "comm.h"
 #include "error.h"
+#include "force.h"
 #include "memory.h"
 #include "particleToInsert.h"
 
@@ -199,6 +200,13 @@ FixParticletemplateSuperquadric::FixParticletemplateSuperquadric(LAMMPS_NS::LAMM
                                                                  Parsed&& parsed)
     : FixTemplateSphere(lmp, static_cast<int>(parsed.argv.size()), parsed.argv.data()),
       options_(parsed.options) {
+  // Under coarsegraining the half-axes given are the original's; the parcel is alpha times
+  // larger in every direction (blockiness and density unchanged), as particletemplate/sphere
+  // scales its radius (docs/command_coarsegraining.md). Force::cg is what that command set.
+  const double alpha = force->cg(options_.atom_type);
+  options_.shape.a *= alpha;
+  options_.shape.b *= alpha;
+  options_.shape.c *= alpha;
   const sq::Shape& s = options_.shape;
   bounding_radius_ = sq::bounding_radius(s);
   volume_expect = sq::volume(s);
@@ -212,10 +220,12 @@ FixParticletemplateSuperquadric::FixParticletemplateSuperquadric(LAMMPS_NS::LAMM
   if (comm->me == 0) {
     char line[320];
     std::snprintf(line, sizeof line,
-                  "%s %s: half-axes %g %g %g m, blockiness %g %g: volume %.6g m3, mass %.6g kg, "
-                  "bounding radius %.6g m\n",
-                  kStyle, id, s.a, s.b, s.c, s.n1, s.n2, volume_expect, mass_expect,
-                  bounding_radius_);
+                  "%s %s: half-axes %g %g %g m%s, blockiness %g %g: volume %.6g m3, mass %.6g "
+                  "kg, bounding radius %.6g m\n",
+                  kStyle, id, s.a, s.b, s.c,
+                  alpha != 1.0 ? (" (parcel: alpha " + Parsed::number(alpha) +
+                                  " x the original's)").c_str() : "",
+                  s.n1, s.n2, volume_expect, mass_expect, bounding_radius_);
     if (screen) std::fputs(line, screen);
     if (logfile) std::fputs(line, logfile);
   }

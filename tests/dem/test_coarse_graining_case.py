@@ -86,6 +86,23 @@ class CoarseGrainingScript(unittest.TestCase):
         self.assertAlmostEqual(dem_script.box_face_inset(v3) - dem_script.box_face_inset(v1),
                                2 * v1["dem.skin"], delta=1e-12)
 
+    def test_superquadric_parcels(self):
+        """A prolate ellipsoid at alpha 2 is accepted; its template line gives the originals'
+        half-axes (fix particletemplate/superquadric scales them by alpha, tested in
+        plugins_particletemplate_coarse_graining) and the time step is alpha x the originals'."""
+        from erodem.case import stage_dem
+        shape = dict(particles__shape="prolate", particles__aspect_ratio=2.0,
+                     particles__drag="holzer_sommerfeld")
+        v1, v2 = values(**shape), values(particles__coarse_graining=2.0, **shape)
+        stage_dem.check_values(v2)
+        s1, s2 = dem_script.build(v1, BEND, BOUNDS), dem_script.build(v2, BEND, BOUNDS)
+        self.assertTrue(line_with(s2, "coarsegraining ").startswith("coarsegraining 2.0"))
+        self.assertEqual(line_with(s1, "fix pts ").split("#")[0],
+                         line_with(s2, "fix pts ").split("#")[0])
+        self.assertIn("particletemplate/superquadric", line_with(s2, "fix pts "))
+        c1, c2 = dem_script.contact_settings(v1), dem_script.contact_settings(v2)
+        self.assertAlmostEqual(c2["dt"] / c1["dt"], 2.0, delta=1e-12)
+
     def test_study_sweeps_alpha(self):
         here = os.path.dirname(os.path.abspath(__file__))
         path = os.path.join(here, "..", "..", "cases", "ubend", "coarse_graining.toml")

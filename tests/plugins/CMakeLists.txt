@@ -89,7 +89,7 @@ endforeach()
 # and compute erotate/superquadric: closed forms, KS tests of the orientations, mass flow, MPI,
 # restart, bad input (particletemplate_checks.py).
 set(ERODEM_PARTICLETEMPLATE_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/particletemplate_checks.py)
-foreach(check properties orientation massflow mpi restart erotate errors)
+foreach(check properties orientation massflow mpi restart erotate errors coarse_graining)
   add_test(NAME plugins_particletemplate_${check}
            COMMAND ${ERODEM_PYTHON} ${ERODEM_PARTICLETEMPLATE_CHECKS} ${check}
                    --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE})

@@ -30,6 +30,11 @@ compares it with values computed here, independently of erodem's geometry librar
   erotate      compute erotate/superquadric against the hand value 1/2 sum_k I_k w_k^2 (body
                frame) of two spinning ellipsoids (one in a group of its own), on 1 and 2 ranks.
   errors       bad input is refused with a message naming the keyword, value or style.
+  coarse_graining  `coarsegraining 2` first, the same templates (the originals' half-axes):
+               every body inserted is a parcel with half-axes 2 a, 2 b, 2 c and the template's
+               blockiness, mass 8 x the original's, inertia 32 x and bounding radius 2 x (the
+               references above at the doubled half-axes; mass ratio 8 by dimensional analysis),
+               and the log names the parcel's scaling.
 """
 import argparse
 import math
@@ -540,9 +545,36 @@ def check_errors(args, tmp):
     print("OK errors: %d bad inputs refused by name" % (len(cases) + len(cases_sphere)))
 
 
+def check_coarse_graining(args, tmp):
+    alpha, n = 2.0, 30
+    script = "coarsegraining %r\n" % alpha + pack_script("cg", TEMPLATES, n)
+    _, text = run_input(args.erodem, args, tmp, script, "cg")
+    frame = read_dump(os.path.join(tmp, "dump.cg"))
+    frame = frame[max(frame)]
+    parcels = [(tid, tuple(alpha * x for x in shape), block) for tid, shape, block in TEMPLATES]
+    worst, counts = property_deviations(frame, parcels)   # exits on a body of no parcel's shape
+    originals = [rf for _, (a, b, c), (n1, n2) in TEMPLATES
+                 for rf in [DENSITY * reference_volume(a, b, c, n1, n2)]]
+    ratio = [DENSITY * reference_volume(*(alpha * x for x in s), *bl) / m
+             for (_, s, bl), m in zip(TEMPLATES, originals)]
+    bad = {k: v for k, v in worst.items() if v > LIMITS[k]}
+    if len(frame["id"]) != n or min(counts) == 0 or bad:
+        sys.exit("FAIL coarse_graining: %d bodies (%s per template), deviations %s over %s"
+                 % (len(frame["id"]), counts, bad, LIMITS))
+    if any(abs(r / alpha ** 3 - 1) > 1e-12 for r in ratio) or "(parcel: alpha 2 x the original's)" \
+            not in text:
+        sys.exit("FAIL coarse_graining: reference mass ratios %s, or the log does not name the "
+                 "parcel's scaling" % ratio)
+    print("OK coarse_graining: %d parcels (%s per template) with half-axes 2 x the originals', "
+          "mass 8 x (reference ratios %s), worst relative deviations %s"
+          % (n, counts, ["%.12g" % r for r in ratio],
+             ", ".join("%s %.1e" % kv for kv in sorted(worst.items()))))
+
+
 CHECKS = {"properties": check_properties, "orientation": check_orientation,
           "massflow": check_massflow, "mpi": check_mpi, "restart": check_restart,
-          "erotate": check_erotate, "errors": check_errors}
+          "erotate": check_erotate, "errors": check_errors,
+          "coarse_graining": check_coarse_graining}
 
 
 def main():

@@ -56,11 +56,6 @@ def check_values(v):
     shape_problem = particle_shape.check(v)
     if shape_problem:
         raise CaseError(shape_problem)
-    if v["particles.coarse_graining"] != 1.0 and not particle_shape.is_sphere(v):
-        # fix particletemplate/superquadric does not scale its half-axes by alpha yet
-        raise CaseError(f"particles.coarse_graining = {v['particles.coarse_graining']!r} with "
-                        f"particles.shape = {v['particles.shape']}: coarse graining supports "
-                        "spheres only so far (docs/command_coarsegraining.md)")
     if particle_shape.is_sphere(v):
         if v["dem.skin"] < v["particles.diameter"]:
             raise CaseError(f"dem.skin = {v['dem.skin']!r}: must be at least particles.diameter "
