@@ -122,8 +122,8 @@ void ensure_coarse_graining_record(LAMMPS_NS::LAMMPS* lmp) {
   if (active && !in_file && modify->nfix_restart_global > 0 && !fix->checked() &&
       lmp->comm->me == 0)
     lmp->error->warning(FLERR, "coarsegraining: the restart file read holds no coarse-graining "
-                               "record (written without coarse graining, before the first run, "
-                               "or by an older erodem): its alpha is not checked");
+                               "record (written without coarse graining, or by an older "
+                               "erodem): its alpha is not checked");
 }
 
 }  // namespace erodem::plugins

@@ -9,7 +9,7 @@
 // or friction rule, or no coarsegraining command at all, is refused by name. Re-applying the
 // stored alpha is not possible: the command scales the sizes read after it (templates, `set`) and
 // must come before read_restart, so a resumed script has to repeat it. A restart file without a
-// record (written without coarse graining, before the first run, or by an older erodem) under a
+// record (written without coarse graining, or by an erodem before the record existed) under a
 // script with coarse graining gets a warning, not an error.
 #pragma once
 
