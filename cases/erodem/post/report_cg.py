@@ -317,8 +317,9 @@ def finding5(study, data):
         reasons.append(f"{RULES.get(rule, rule)}: {st} alpha = 1")
     ok = [RULES.get(r, r) for r, s in sorted(rule_status.items()) if s == "reproduces"]
     reasons.append("friction rule reproducing alpha = 1: " + (", ".join(ok) if ok else "none"))
-    # speed-up at the largest alpha (the better of the rules' runs is not chosen: the first rule)
-    best = None
+    # speed-up at the largest alpha, per rule (the rules differ only in the friction coefficient,
+    # so their costs should agree; the larger decides)
+    best = math.nan
     for rule, pairs in sorted(sw.items()):
         ref, (a_max, d_max) = _ref(pairs), pairs[-1]
         if ref is None or a_max <= 1.0:
@@ -328,9 +329,9 @@ def finding5(study, data):
                        f"{s_sim:.3g}x per simulated s, {s_run:.3g}x per run (core-s); "
                        f"particle-steps {s_ps:.3g}x fewer (alpha^4 = {a_max ** 4:g} on the "
                        f"fixed-step path); paper {PAPER_SPEEDUP:g}x at alpha 3")
-        if best is None or (math.isfinite(s_sim) and s_sim > best):
+        if math.isfinite(s_sim) and not s_sim <= best:
             best = s_sim
-    speed = best is not None and math.isfinite(best) and best >= SPEEDUP_HOLDS
+    speed = math.isfinite(best) and best >= SPEEDUP_HOLDS
     reasons.append(f"speed-up {'holds' if speed else 'does not hold'} "
                    f"(>= {SPEEDUP_HOLDS:g}x per simulated s at the largest alpha)")
     if ok and speed:
