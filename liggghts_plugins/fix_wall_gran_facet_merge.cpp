@@ -217,6 +217,8 @@ void FixWallGranFacetMerge::setup(int vflag) {
   largest_overlap_ratio_ = 0.0;
   largest_overlap_tag_ = 0;
   overlap_warned_ = false;
+  // Scan again after a run's setup: fix neighlist/mesh may rebuild its lists there.
+  listed_.clear();
   FixWallGran::setup(vflag);
 }
 
@@ -357,17 +359,35 @@ void FixWallGranFacetMerge::post_force_mesh(int vflag) {
   }
 }
 
+const std::vector<int>& FixWallGranFacetMerge::listed_triangles(int iMesh) {
+  // The stock loop visits every owned and ghost triangle each step to find the few with
+  // particles in their list; that pass, not the contacts, was the largest part of a step with a
+  // handful of particles in flight (docs/fix_wall_gran.md, "Cost per step"). The lists change
+  // only when LIGGGHTS rebuilds them (fix neighlist/mesh, in the pre_force of a step with a
+  // neighbour build, or in setup), and so does the mesh's triangle numbering (border exchange).
+  if (listed_.size() != static_cast<std::size_t>(n_FixMesh_)) listed_.assign(n_FixMesh_, {});
+  ListedTriangles& listed = listed_[iMesh];
+  if (listed.built_at == neighbor->ncalls) return listed.triangles;
+  TriMesh* mesh = FixMesh_list_[iMesh]->triMesh();
+  LAMMPS_NS::FixNeighlistMesh* neighbours = FixMesh_list_[iMesh]->meshNeighlist();
+  const int n_tri = mesh->sizeLocal() + mesh->sizeGhost();
+  listed.triangles.clear();
+  for (int iTri = 0; iTri < n_tri; ++iTri)
+    if (!neighbours->get_contact_list(iTri).empty()) listed.triangles.push_back(iTri);
+  listed.built_at = neighbor->ncalls;
+  return listed.triangles;
+}
+
 void FixWallGranFacetMerge::collect_candidates(int iMesh) {
   // Same tests as the stock loop: closest point by barycentric case (face, active edge or
   // corner), kept if intersecting or within the contact distance (cohesion models).
   TriMesh* mesh = FixMesh_list_[iMesh]->triMesh();
   LAMMPS_NS::FixNeighlistMesh* neighbours = FixMesh_list_[iMesh]->meshNeighlist();
   const int nlocal = atom->nlocal;
-  const int n_tri = mesh->sizeLocal() + mesh->sizeGhost();
   const double close_factor = neighbor->contactDistanceFactor - 1.0;
   double* radius = atom->radius;
   candidates_.clear();
-  for (int iTri = 0; iTri < n_tri; ++iTri) {
+  for (const int iTri : listed_triangles(iMesh)) {
     for (int iPart : neighbours->get_contact_list(iTri)) {
       if (iPart >= nlocal) continue;
       Candidate c;
@@ -394,9 +414,8 @@ void FixWallGranFacetMerge::collect_superquadric_candidates(int iMesh) {
   TriMesh* mesh = FixMesh_list_[iMesh]->triMesh();
   LAMMPS_NS::FixNeighlistMesh* neighbours = FixMesh_list_[iMesh]->meshNeighlist();
   const int nlocal = atom->nlocal;
-  const int n_tri = mesh->sizeLocal() + mesh->sizeGhost();
   candidates_.clear();
-  for (int iTri = 0; iTri < n_tri; ++iTri) {
+  for (const int iTri : listed_triangles(iMesh)) {
     for (int iPart : neighbours->get_contact_list(iTri)) {
       if (iPart >= nlocal) continue;
       Candidate c;

@@ -90,6 +90,10 @@ private:
     double normal[3];
     double r_c[3];
   };
+  // Local indices (ascending) of the mesh's triangles whose neighbour list is not empty: the
+  // per-step loops visit these only, in the stock loop's triangle order. Rebuilt when LIGGGHTS
+  // rebuilds its neighbour lists (a new neighbor->ncalls), and in setup.
+  const std::vector<int>& listed_triangles(int iMesh);
   void collect_candidates(int iMesh);
   void collect_superquadric_candidates(int iMesh);
   void resolve_particle(int iMesh, const Candidate* first, int n);
@@ -111,6 +115,12 @@ private:
   double merge_angle_;     // [deg]; 0: off
   double cos_merge_;       // > 1 when off
   bool logged_ = false;
+
+  struct ListedTriangles {
+    long long built_at = -1; // neighbor->ncalls when built; -1: to be rebuilt
+    std::vector<int> triangles;
+  };
+  std::vector<ListedTriangles> listed_; // per mesh
 
   // Scratch, reused every step.
   std::vector<Candidate> candidates_;

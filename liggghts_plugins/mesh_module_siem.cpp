@@ -15,6 +15,7 @@
 #include "physics/siem.h"
 #include "physics/vec3.h"
 #include "scalar_container.h"
+#include "siem_step_container.h"
 #include "tri_mesh.h"
 #include "update.h"
 
@@ -61,20 +62,22 @@ MeshModuleSiem::MeshModuleSiem(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::FixMeshSurface
       contact_normals_(dynamic_cast<const FixWallGranFacetMerge*>(wall)), settings_(settings) {
   // Totals travel with their triangle between ranks (comm_exchange_borders); the per-step
   // increments are summed from ghost copies onto owners (comm_reverse).
-  energy_ = element_property(kEnergyName, "comm_exchange_borders");
-  impacts_ = element_property(kImpactsName, "comm_exchange_borders");
-  energy_step_ = element_property(kEnergyStepName, "comm_reverse");
-  impacts_step_ = element_property(kImpactsStepName, "comm_reverse");
-  volume_ = element_property(kVolumeName, "comm_exchange_borders");
-  rate_ = element_property(kRateName, "comm_exchange_borders");
+  using Scalar = LAMMPS_NS::ScalarContainer<double>;
+  energy_ = element_property<Scalar>(kEnergyName, "comm_exchange_borders");
+  impacts_ = element_property<Scalar>(kImpactsName, "comm_exchange_borders");
+  energy_step_ = element_property<SiemStepContainer>(kEnergyStepName, "comm_reverse");
+  impacts_step_ = element_property<SiemStepContainer>(kImpactsStepName, "comm_reverse");
+  energy_step_->forget_touched();  // setAll(0) just emptied them
+  impacts_step_->forget_touched();
+  volume_ = element_property<Scalar>(kVolumeName, "comm_exchange_borders");
+  rate_ = element_property<Scalar>(kRateName, "comm_exchange_borders");
   if (settings_.wall_density > 0.0) {
-    mass_rate_ = element_property(kMassRateName, "comm_exchange_borders");
+    mass_rate_ = element_property<Scalar>(kMassRateName, "comm_exchange_borders");
   }
 }
 
-LAMMPS_NS::ScalarContainer<double>* MeshModuleSiem::element_property(const char* name,
-                                                                     const char* comm) {
-  using Container = LAMMPS_NS::ScalarContainer<double>;
+template <typename Container>
+Container* MeshModuleSiem::element_property(const char* name, const char* comm) {
   // A property left by an earlier (unfixed) fix wear/siem on this mesh is reused, not re-added
   // (re-adding is an error in LIGGGHTS); its values are reset.
   Container* c = mesh->prop().getElementProperty<Container>(name);
@@ -99,8 +102,8 @@ double MeshModuleSiem::current_time() const {
 }
 
 void MeshModuleSiem::pre_force(int) {
-  // The step containers are zero here: final_integrate() empties them after folding (and the
-  // mesh clears its comm_reverse containers before the force pass as well).
+  // The step containers are zero here: final_integrate() empties the entries it folded (and the
+  // mesh's clearReverse before the force pass zeroes whatever SiemStepContainer still lists).
   in_step_ = true;
   // ntimestep is already this step's number: current_time() is the time at its end.
   accumulating_ = current_time() > settings_.start_time;
@@ -179,7 +182,7 @@ void MeshModuleSiem::add_particle_contribution(int ip, double* frc, double* delt
                                       : Vec3{0.0, 0.0, 0.0};
   const Vec3 v_rel = to_vec(atom->v[ip]) - to_vec(v_wall);
   if (accumulating_ && begins) {
-    (*impacts_step_)(iTri) += 1.0;
+    impacts_step_->add(iTri, 1.0);
     if (settings_.record_impacts) record_impact(ip, iTri, n, v_rel, delta);
   }
   if (lever_len <= 0.0) return;
@@ -190,7 +193,7 @@ void MeshModuleSiem::add_particle_contribution(int ip, double* frc, double* delt
   const Vec3 v_t = tangential_part(v_contact, n);
   if (!accumulating_) return;
 
-  (*energy_step_)(iTri) += physics::siem_energy_increment(f_t, v_t, v_rel, update->dt);
+  energy_step_->add(iTri, physics::siem_energy_increment(f_t, v_t, v_rel, update->dt));
 }
 
 void MeshModuleSiem::record_impact(int ip, int iTri, const Vec3& n, const Vec3& v_rel,
@@ -222,23 +225,31 @@ void MeshModuleSiem::shift_impact_times(double offset) {
 
 void MeshModuleSiem::final_integrate() {
   // Runs after the mesh's reverse communication: step containers of owned triangles now hold
-  // the contributions of all ranks. One pass over the owned triangles per step (on the
-  // containers' contiguous storage); the derived fields are computed only when something reads
-  // them (update_derived).
+  // the contributions of all ranks. Only the triangles touched in this step (by this rank's
+  // contacts or by the reverse communication) can be nonzero: those are folded into the totals
+  // (owned ones) and emptied for the next step (ghost copies too: they were sent to their
+  // owners). The same additions as a pass over every triangle, so the totals are bitwise the
+  // same. The derived fields are computed only when something reads them (update_derived).
   in_step_ = false;
   const int n_owned = mesh->sizeLocal();
-  const int n_local = n_owned + mesh->sizeGhost();
+  touched_.assign(energy_step_->touched().begin(), energy_step_->touched().end());
+  touched_.insert(touched_.end(), impacts_step_->touched().begin(), impacts_step_->touched().end());
+  std::sort(touched_.begin(), touched_.end());
+  touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
   double* energy = energy_->begin();
   double* impacts = impacts_->begin();
   double* energy_step = energy_step_->begin();
   double* impacts_step = impacts_step_->begin();
-  for (int i = 0; i < n_owned; ++i) {
-    energy[i] += energy_step[i];
-    impacts[i] += impacts_step[i];
+  for (const int i : touched_) {
+    if (i < n_owned) {
+      energy[i] += energy_step[i];
+      impacts[i] += impacts_step[i];
+    }
+    energy_step[i] = 0.0;
+    impacts_step[i] = 0.0;
   }
-  // Empty for the next step (ghost copies included: they were sent to their owners).
-  std::fill(energy_step, energy_step + n_local, 0.0);
-  std::fill(impacts_step, impacts_step + n_local, 0.0);
+  energy_step_->forget_touched();
+  impacts_step_->forget_touched();
 }
 
 void MeshModuleSiem::update_derived(double now) {

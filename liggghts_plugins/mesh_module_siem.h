@@ -19,7 +19,8 @@
 // MPI: contacts on ghost triangles go into comm_reverse step containers that the mesh adds onto
 // the owners in its final_integrate; final_integrate() here then folds them into the totals of
 // owned triangles. Only owned triangles' totals are meaningful (ghost copies are refreshed when
-// the mesh exchanges borders). Totals are not mesh restart properties (the mesh re-reads its
+// the mesh exchanges borders). Per step it works on the triangles touched in that step only
+// (SiemStepContainer keeps their list), never on the whole mesh. Totals are not mesh restart properties (the mesh re-reads its
 // restart data before this module exists); fix wear/siem stores them in its own restart data.
 //
 // Impact records (only with SiemSettings::record_impacts): each counted impact also appends one
@@ -44,6 +45,7 @@ template <typename T> class ScalarContainer;
 namespace erodem::plugins {
 
 class FixWallGranFacetMerge;
+class SiemStepContainer;
 
 // What the module needs of fix wear/siem's keywords (no defaults here: they are the fix's
 // keyword table's).
@@ -114,7 +116,7 @@ public:
   LAMMPS_NS::FixMeshSurface* fix_mesh_surface() const { return fix_mesh; }
 
 private:
-  LAMMPS_NS::ScalarContainer<double>* element_property(const char* name, const char* comm);
+  template <typename Container> Container* element_property(const char* name, const char* comm);
   double current_time() const;
   // Records that particle ip touches the mesh in this step; true if it did not in the previous.
   bool contact_begins(int ip);
@@ -137,13 +139,14 @@ private:
   bool accumulating_ = false; // this step lies in the window (t > start)
 
   LAMMPS_NS::ScalarContainer<double>* energy_;
-  LAMMPS_NS::ScalarContainer<double>* energy_step_;
+  SiemStepContainer* energy_step_;
   LAMMPS_NS::ScalarContainer<double>* impacts_;
-  LAMMPS_NS::ScalarContainer<double>* impacts_step_;
+  SiemStepContainer* impacts_step_;
   LAMMPS_NS::ScalarContainer<double>* volume_;
   LAMMPS_NS::ScalarContainer<double>* rate_;
   LAMMPS_NS::ScalarContainer<double>* mass_rate_ = nullptr;
 
+  std::vector<int> touched_;        // final_integrate's scratch: this step's touched triangles
   std::vector<double> impact_rows_; // ImpactRecord rows, this rank's particles
   long slot_overflows_ = 0;
 };
