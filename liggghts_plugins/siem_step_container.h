@@ -34,10 +34,6 @@ public:
   // repeats.
   const std::vector<int>& touched() const { return touched_; }
   void forget_touched() { touched_.clear(); }
-  void zero_all() {
-    setAll(0.0);
-    touched_.clear();
-  }
 
   void clearReverse(bool, bool, bool) override {
     for (const int i : touched_) (*this)(i) = 0.0;
