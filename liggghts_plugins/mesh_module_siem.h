@@ -20,8 +20,9 @@
 // the owners in its final_integrate; final_integrate() here then folds them into the totals of
 // owned triangles. Only owned triangles' totals are meaningful (ghost copies are refreshed when
 // the mesh exchanges borders). Per step it works on the triangles touched in that step only
-// (SiemStepContainer keeps their list), never on the whole mesh. Totals are not mesh restart properties (the mesh re-reads its
-// restart data before this module exists); fix wear/siem stores them in its own restart data.
+// (SiemStepContainer keeps their list), never on the whole mesh. Totals are not mesh restart
+// properties (the mesh re-reads its restart data before this module exists); fix wear/siem
+// stores them in its own restart data.
 //
 // Impact records (only with SiemSettings::record_impacts): each counted impact also appends one
 // ImpactRecord row to a per-rank buffer, on the rank that owns the particle (LIGGGHTS computes

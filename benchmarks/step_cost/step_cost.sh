@@ -34,6 +34,7 @@ done
 read -r n1 n2 <<<"$steps"
 [ "${n2:-0}" -gt "$n1" ] || { echo "step_cost.sh: --steps \"N1 N2\" needs N2 > N1" >&2; exit 2; }
 [ -x "$erodem" ] || { echo "step_cost.sh: $erodem missing; build first (scripts/build.sh)" >&2; exit 1; }
+command -v perf >/dev/null || { echo "step_cost.sh: needs perf for the CPU times (apt-get install linux-perf)" >&2; exit 1; }
 source "$top/scripts/env.sh"
 export OMPI_MCA_mpi_yield_when_idle=1
 case_dir="$work/$template"
