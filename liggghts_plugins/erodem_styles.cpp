@@ -8,6 +8,7 @@
 #include "command_set.h"
 #include "compute_erotate_superquadric.h"
 #include "fix_cfd_frozen.h"
+#include "fix_multirate.h"
 #include "fix_wall_gran_facet_merge.h"
 #include "fix_nve_superquadric.h"
 #include "fix_particletemplate_superquadric.h"
@@ -24,6 +25,8 @@ const std::vector<StyleEntry>& plugin_styles() {
       replacing_stock(fix_style<FixWallGranFacetMerge>(
           "wall/gran", "LIGGGHTS' granular wall; mesh facet edges merged into one contact "
                        "(facet_merge_angle, docs/fix_wall_gran.md)")),
+      fix_style<FixMultirate>("multirate", "multirate stepping of spheres: long free-flight steps, "
+                                           "wall contacts sub-stepped (docs/fix_multirate.md)"),
       fix_style<FixNveSuperquadric>("nve/superquadric", "rigid-body integration of atom_style "
                                                         "superquadric (docs/fix_nve_superquadric.md)"),
       fix_style<FixParticletemplateSuperquadric>(

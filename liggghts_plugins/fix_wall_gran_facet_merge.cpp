@@ -21,6 +21,7 @@
 #include "force.h"
 #include "neighbor.h"
 #include "primitive_wall.h"
+#include "private_access.h"
 #include "superquadric/triangle_contact.h"
 #include "superquadric_gran_styles.h"
 #include "superquadric_wall.h"
@@ -319,7 +320,17 @@ void FixWallGranFacetMerge::post_force_superquadric_plane() {
   }
 }
 
+void FixWallGranFacetMerge::select_mesh(int iMesh) {
+  // The stock loop points these at the current mesh's containers; the contact model uses them.
+  LAMMPS_NS::FixMeshSurface* fix_mesh = FixMesh_list_[iMesh];
+  if (store_force_contact_) fix_wallforce_contact_ = fix_mesh->meshforceContact();
+  if (store_force_contact_stress_) fix_wallforce_contact_stress_ = fix_mesh->meshforceContactStress();
+  fix_store_multicontact_data_ = nullptr;
+  atom_type_wall_ = fix_mesh->atomTypeWall();
+}
+
 void FixWallGranFacetMerge::post_force_mesh(int vflag) {
+  if (delegated_) return; // fix multirate resolves them (resolve_particle_contacts)
   if (cos_merge_ > 1.0 && !superquadric_) {
     FixWallGran::post_force_mesh(vflag);
     return;
@@ -333,11 +344,7 @@ void FixWallGranFacetMerge::post_force_mesh(int vflag) {
     }
     FixContactHistoryMesh* history = fix_mesh->contactHistory();
     if (history) history->markAllContacts();
-    // The stock loop points these at the current mesh's containers; the contact model uses them.
-    if (store_force_contact_) fix_wallforce_contact_ = fix_mesh->meshforceContact();
-    if (store_force_contact_stress_) fix_wallforce_contact_stress_ = fix_mesh->meshforceContactStress();
-    fix_store_multicontact_data_ = nullptr;
-    atom_type_wall_ = fix_mesh->atomTypeWall();
+    select_mesh(iMesh);
 
     if (superquadric_)
       collect_superquadric_candidates(iMesh);
@@ -364,27 +371,49 @@ void FixWallGranFacetMerge::collect_candidates(int iMesh) {
   LAMMPS_NS::FixNeighlistMesh* neighbours = FixMesh_list_[iMesh]->meshNeighlist();
   const int nlocal = atom->nlocal;
   const int n_tri = mesh->sizeLocal() + mesh->sizeGhost();
-  const double close_factor = neighbor->contactDistanceFactor - 1.0;
-  double* radius = atom->radius;
   candidates_.clear();
   for (int iTri = 0; iTri < n_tri; ++iTri) {
     for (int iPart : neighbours->get_contact_list(iTri)) {
       if (iPart >= nlocal) continue;
       Candidate c;
-      c.particle = iPart;
-      c.triangle = iTri;
-      const double radi = radius ? radius[iPart] : r0_;
-      c.deltan = mesh->resolveTriSphereContactBary(iPart, iTri, radi, x_[iPart], c.delta, c.bary,
-                                                   c.barysign, true);
-      if (c.deltan > cutneighmax_) continue;
-      if (c.deltan <= 0.0 || (radius && c.deltan < close_factor * radius[iPart])) {
-        const double minus_d[3] = {-c.delta[0], -c.delta[1], -c.delta[2]};
-        const Vec3 n = unit_or_zero(minus_d); // centre -> wall: the normal is its opposite
-        for (int d = 0; d < 3; ++d) c.normal[d] = n[d];
-        candidates_.push_back(c);
-      }
+      if (sphere_candidate(mesh, iPart, iTri, c)) candidates_.push_back(c);
     }
   }
+}
+
+bool FixWallGranFacetMerge::sphere_candidate(TriMesh* mesh, int iPart, int iTri,
+                                             Candidate& c) const {
+  const double close_factor = neighbor->contactDistanceFactor - 1.0;
+  double* radius = atom->radius;
+  c.particle = iPart;
+  c.triangle = iTri;
+  const double radi = radius ? radius[iPart] : r0_;
+  c.deltan = mesh->resolveTriSphereContactBary(iPart, iTri, radi, x_[iPart], c.delta, c.bary,
+                                               c.barysign, true);
+  if (c.deltan > cutneighmax_) return false;
+  if (!(c.deltan <= 0.0 || (radius && c.deltan < close_factor * radius[iPart]))) return false;
+  const double minus_d[3] = {-c.delta[0], -c.delta[1], -c.delta[2]};
+  const Vec3 n = unit_or_zero(minus_d); // centre -> wall: the normal is its opposite
+  for (int d = 0; d < 3; ++d) c.normal[d] = n[d];
+  return true;
+}
+
+void FixWallGranFacetMerge::resolve_particle_contacts(int iMesh, int ip, const int* triangles,
+                                                      int n_triangles) {
+  TriMesh* mesh = FixMesh_list_[iMesh]->triMesh();
+  FixContactHistoryMesh* history = FixMesh_list_[iMesh]->contactHistory();
+  // The per-particle form of markAllContacts: every entry of ip is to be deleted unless a
+  // contact below continues it (handleContact marks it kept).
+  if (history) private_access::clear_keep_flags(*history, ip);
+  select_mesh(iMesh);
+  candidates_.clear();
+  for (int k = 0; k < n_triangles; ++k) {
+    Candidate c;
+    if (sphere_candidate(mesh, ip, triangles[k], c)) candidates_.push_back(c);
+  }
+  if (!candidates_.empty())
+    resolve_particle(iMesh, candidates_.data(), static_cast<int>(candidates_.size()));
+  if (history) history->cleanUpContacts(ip, ip + 1);
 }
 
 void FixWallGranFacetMerge::collect_superquadric_candidates(int iMesh) {

@@ -59,6 +59,17 @@ public:
   // outside a contact.
   const double* superquadric_contact_normal() const { return current_normal_; }
 
+  // fix multirate (docs/fix_multirate.md) takes over this wall's mesh contacts: post_force_mesh
+  // then resolves none, and fix multirate calls resolve_particle_contacts per particle and
+  // contact sub-step instead (spheres, facet merging on).
+  void delegate_mesh_contacts() { delegated_ = true; }
+  bool merges_facets() const { return cos_merge_ <= 1.0; }
+  // Local particle ip's contacts with the listed local (owned or ghost) triangles of mesh iMesh,
+  // resolved as post_force_mesh resolves them: the same candidate test, merge, history hand-over,
+  // contact model (impl) and mesh modules (fix wear/siem). The particle's history entries with
+  // this mesh that no contact continued are deleted, as the stock clean-up does every step.
+  void resolve_particle_contacts(int iMesh, int ip, const int* triangles, int n_triangles);
+
 protected:
   void post_force_mesh(int vflag) override;
   void post_force_primitive(int vflag) override;
@@ -91,6 +102,11 @@ private:
     double r_c[3];
   };
   void collect_candidates(int iMesh);
+  // The stock closest-point test of particle iPart against triangle iTri; true if a contact
+  // (intersecting, or close for cohesion models) and `c` filled.
+  bool sphere_candidate(LAMMPS_NS::TriMesh* mesh, int iPart, int iTri, Candidate& c) const;
+  // Sets the per-mesh pointers the contact model reads (the stock loop sets them per mesh).
+  void select_mesh(int iMesh);
   void collect_superquadric_candidates(int iMesh);
   void resolve_particle(int iMesh, const Candidate* first, int n);
   static void wall_velocity(LAMMPS_NS::TriMesh* mesh, const Candidate& c, double* v_wall);
@@ -111,6 +127,7 @@ private:
   double merge_angle_;     // [deg]; 0: off
   double cos_merge_;       // > 1 when off
   bool logged_ = false;
+  bool delegated_ = false; // mesh contacts resolved by fix multirate
 
   // Scratch, reused every step.
   std::vector<Candidate> candidates_;

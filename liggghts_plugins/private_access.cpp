@@ -8,6 +8,7 @@
 // behaviour. Each instantiation must exist once in the program: keep them in this file only.
 #include "private_access.h"
 
+#include "fix_contact_history_mesh.h"
 #include "fix_mesh_surface.h"
 #include "granular_pair_style.h"
 #include "input.h"
@@ -48,6 +49,11 @@ struct MeshModuleOrder {
   friend type get(MeshModuleOrder);
 };
 
+struct HistoryKeepFlags {
+  using type = bool** LAMMPS_NS::FixContactHistoryMesh::*;
+  friend type get(HistoryKeepFlags);
+};
+
 using PairFactory = LIGGGHTS::Utils::AbstractFactory<LIGGGHTS::PairStyles::IGranularPairStyle>;
 using PairStyleCreator = LIGGGHTS::PairStyles::IGranularPairStyle* (*)(LAMMPS_NS::LAMMPS*,
                                                                       LAMMPS_NS::PairGran*, int64_t);
@@ -58,6 +64,7 @@ struct PairStyleTable {
 }  // namespace
 
 template struct Steal<PairStyleTable, &PairFactory::styleTable>;
+template struct Steal<HistoryKeepFlags, &LAMMPS_NS::FixContactHistoryMesh::keepflag_>;
 template struct Steal<ModifyFixMap, &LAMMPS_NS::Modify::fix_map>;
 template struct Steal<ModifyComputeMap, &LAMMPS_NS::Modify::compute_map>;
 template struct Steal<InputCommandMap, &LAMMPS_NS::Input::command_map>;
@@ -86,6 +93,12 @@ std::vector<std::string>& mesh_module_order(LAMMPS_NS::FixMeshSurface& mesh) {
 std::size_t erase_gran_pair_style(int64_t hash) {
   auto& table = LIGGGHTS::PairStyles::Factory::instance().*get(PairStyleTable{});
   return table.erase({"gran", static_cast<int>(hash)});
+}
+
+void clear_keep_flags(LAMMPS_NS::FixContactHistoryMesh& history, int i) {
+  bool* keep = (history.*get(HistoryKeepFlags{}))[i];
+  const int n = history.nneighs(i);
+  for (int j = 0; j < n; ++j) keep[j] = false;
 }
 
 }  // namespace erodem::plugins::private_access

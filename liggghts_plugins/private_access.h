@@ -25,6 +25,7 @@ class Fix;
 class Compute;
 class FixMeshSurface;
 class MeshModule;
+class FixContactHistoryMesh;
 }  // namespace LAMMPS_NS
 
 namespace erodem::plugins::private_access {
@@ -49,5 +50,11 @@ std::vector<std::string>& mesh_module_order(LAMMPS_NS::FixMeshSurface& mesh);
 // whose constructor only stops with an error; erodem's own pair takes their place without the
 // factory's "Style collision" warning on every start.
 std::size_t erase_gran_pair_style(int64_t hash);
+
+// Marks every mesh contact-history entry of local particle i for deletion (what
+// FixContactHistoryMesh::markAllContacts does for all particles; the keep flags are protected):
+// fix multirate resolves one particle's contacts at a time. markAllContacts must have run in the
+// step (it hands each particle its flag array).
+void clear_keep_flags(LAMMPS_NS::FixContactHistoryMesh& history, int i);
 
 }  // namespace erodem::plugins::private_access

@@ -18,6 +18,7 @@ add_subdirectory(contact)
 add_subdirectory(field)
 add_subdirectory(casegen)
 add_subdirectory(plugins)
+add_subdirectory(multirate)  # fix multirate
 add_subdirectory(post)
 add_subdirectory(integration)
 add_subdirectory(dem)

@@ -1,0 +1,10 @@
+# fix multirate (liggghts_plugins/fix_multirate.*): single spheres and random ballistic paths at
+# flat mesh walls against the fixed-step path and an independent integration of the contact law
+# (tests/plugins/wear_siem/reference_contact.py). See check_multirate.py.
+foreach(check single missed mpi restart errors)
+  add_test(NAME multirate_${check}
+           COMMAND ${ERODEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_multirate.py ${check}
+                   --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(multirate_${check} PROPERTIES LABELS fast TIMEOUT 300
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/tests/plugins:${ERODEM_PYTHONPATH}")
+endforeach()
