@@ -30,9 +30,11 @@ namespace {
 
 constexpr const char* kStyle = "fix multirate";
 constexpr double kSphereInertia = 0.4;  // I = 0.4 m r^2 (solid sphere), as fix nve/sphere
-// The neighbour-list reach per step is this many times the free-flight reach at a_max (room for a
-// rebound inside the step, which can turn the velocity but not raise the speed much).
-constexpr double kReachSafety = 2.0;
+// The neighbour-list reach over one step of a particle already in wall contact at its start is
+// this many times its free-flight reach at a_max: the spring's stored energy can give it back at
+// most about its approach speed again (the contact is dissipative). A particle not in contact
+// moves at most its free-flight reach until a contact begins and no faster after it.
+constexpr double kReachInContact = 2.0;
 
 using contact::Vec3;
 
@@ -186,7 +188,10 @@ void FixMultirate::pre_neighbor() {
 }
 
 double FixMultirate::reach(int i) const {
-  return kReachSafety * contact::free_flight_reach(vec(atom->v[i]), options_.a_max, dt_);
+  const double* w = wall_force_->array_atom[i];  // the last sub-step's wall force: 0 if free
+  const bool in_contact = w[0] != 0.0 || w[1] != 0.0 || w[2] != 0.0;
+  return (in_contact ? kReachInContact : 1.0) *
+         contact::free_flight_reach(vec(atom->v[i]), options_.a_max, dt_);
 }
 
 void FixMultirate::initial_integrate(int) {

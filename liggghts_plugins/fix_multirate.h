@@ -20,7 +20,7 @@
 // Completeness of the triangle lists: a triangle is in a particle's mesh neighbour list if it was
 // within r + skin/2 at the last build. Before the neighbour check of each step, a rebuild is forced
 // (on all ranks) if any particle's displacement since the build plus its reach over the step
-// (2 |v| Dt + a_max Dt^2) exceeds skin/2; during sub-steps the actual displacement is checked
+// (|v| Dt + a_max Dt^2/2, twice that for a particle in contact) exceeds skin/2; during sub-steps the actual displacement is checked
 // against skin/2 (error if exceeded: the skin is too small for this Dt). Ghost triangles cover the
 // subdomain's ghost cut-off (>= skin), which contains every such point, so this holds on any
 // number of ranks.

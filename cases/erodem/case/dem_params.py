@@ -66,6 +66,14 @@ DEM_PARAMS = [
      "wear accumulation window after fill_time (paper: 10 s)"),
     ("dem.steps_per_contact", "int", 50, "-", "10 <= n <= 1000", lambda v: 10 <= v <= 1000,
      "time step = particle-wall contact time / n"),
+    ("dem.stepping", "choice", "fixed", "-", "fixed, multirate",
+     lambda v: v in ("fixed", "multirate"),
+     "fixed: every particle at t_c / steps_per_contact; multirate: fix multirate, free-flight "
+     "steps of free_flight_step, wall contacts sub-stepped at t_c / steps_per_contact (spheres, "
+     "no particle-particle contacts: docs/fix_multirate.md)"),
+    ("dem.free_flight_step", "float", 2.0e-5, "s", "> 0", _pos,
+     "multirate: the free-flight (LIGGGHTS) step, rounded to a whole number of contact steps "
+     "(docs/multirate.md: 2e-5 s is the gas cell-crossing time of the default U-bend)"),
     ("dem.skin", "float", 0.002, "m", "> 0", _pos,
      "neighbour-list skin (performance only; DESIGN.md: 2 mm fastest)"),
     ("dem.flow_pressure", "float", 1.0e9, "Pa", "> 0", _pos,

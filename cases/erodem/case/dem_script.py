@@ -65,9 +65,15 @@ def contact_settings(v):
     eta_wall = damping_from_restitution(e, kn, m)          # particle-wall: m_eff = m
     eta_pair = damping_from_restitution(e, kn, 0.5 * m)    # two equal particles: m_eff = m/2
     tc = alpha * contact_time(kn, m, eta_wall)
+    dt_contact = tc / v["dem.steps_per_contact"]
+    # dem.stepping multirate: LIGGGHTS' timestep is the free-flight step, a whole number of contact
+    # steps (fix multirate sub-steps the wall contacts at dt_contact: docs/fix_multirate.md)
+    substeps = (max(1, int(round(v["dem.free_flight_step"] / dt_contact)))
+                if v["dem.stepping"] == "multirate" else 1)
     return {"mass": m, "parcel_mass": alpha ** 3 * m, "eta_wall": eta_wall, "eta_pair": eta_pair,
             "gamman_wall": eta_wall / m, "gamman_pair": eta_pair / (0.5 * m),
-            "contact_time": tc, "dt": tc / v["dem.steps_per_contact"]}
+            "contact_time": tc, "dt_contact": dt_contact, "substeps": substeps,
+            "dt": substeps * dt_contact}
 
 
 # --- geometry helpers ---------------------------------------------------------------------
@@ -117,10 +123,25 @@ def insertion_extrusion(v):
     return max(3.0 * alpha * particle_shape.bounding_diameter(v), v["particles.velocity"] * period)
 
 
+# dem.stepping multirate: the skin is at least this many free-flight reaches v0 Dt, so that fix
+# multirate's completeness rule (displacement since the build + reach <= skin/2) rebuilds the
+# neighbour lists every few steps rather than every step (docs/fix_multirate.md).
+MULTIRATE_SKIN_REACHES = 8.0
+
+
+def neighbor_skin(v):
+    """The value of LIGGGHTS' `neighbor` command [m]: dem.skin, or under multirate stepping at
+    least MULTIRATE_SKIN_REACHES x particles.velocity x the free-flight step."""
+    if v["dem.stepping"] != "multirate":
+        return v["dem.skin"]
+    reach = v["particles.velocity"] * contact_settings(v)["dt"]
+    return max(v["dem.skin"], MULTIRATE_SKIN_REACHES * reach)
+
+
 def skin(v):
     """The neighbour skin [m] the run has: dem.skin is the originals' and LIGGGHTS' `neighbor`
     scales it by alpha under coarse graining (as LIGGGHTS-PFM)."""
-    return coarse_graining(v) * v["dem.skin"]
+    return coarse_graining(v) * neighbor_skin(v)
 
 
 def _g(x):
@@ -204,10 +225,13 @@ def build(v, bend, bounds, resume_step=None):
     t_fill, t_wear = fill_steps * dt, (total_steps - fill_steps) * dt
     thermo_every = steps_of(v["dem.thermo_interval"], dt)
     restart_every = steps_of(v["dem.restart_interval"], dt)
+    multirate = c["substeps"] > 1 or v["dem.stepping"] == "multirate"
+    # multirate: the gas forces every free-flight step (held over it by fix multirate)
+    gas_every = 1 if multirate else v["dem.gas_every"]
     if v["dem.gas"]:
         # restart files on steps where fix cfd/frozen evaluates the gas forces: a run resumed
         # from them then holds the same forces as the uninterrupted one (bitwise the same run)
-        every = v["dem.gas_every"]
+        every = gas_every
         restart_every = max(1, int(round(restart_every / every))) * every
     extrude = insertion_extrusion(v)
     mass_total = v["particles.mass_flow"] * (t_fill + t_wear)
@@ -225,7 +249,11 @@ def build(v, bend, bounds, resume_step=None):
     add("# Units SI. Contact: linear spring-dashpot (docs/model.md eqs. 6-9), docs/dem_stage.md.")
     add("")
     add("# ---- particle and contact figures (printed at start) ----")
-    add(f"variable dt          equal {_g(dt)}   # s, time step = t_c / {v['dem.steps_per_contact']}")
+    if multirate:
+        add(f"variable dt          equal {_g(dt)}   # s, free-flight step = {c['substeps']} contact "
+            f"steps of t_c / {v['dem.steps_per_contact']} (dem.stepping multirate)")
+    else:
+        add(f"variable dt          equal {_g(dt)}   # s, time step = t_c / {v['dem.steps_per_contact']}")
     add(f"variable t_contact   equal {_g(c['contact_time'])}   # s, particle-wall contact time of k_n, e")
     add(f"variable m_particle  equal {_g(c['mass'])}   # kg, one {particle_shape.describe(v)}")
     if c["parcel_mass"] != c["mass"]:
@@ -235,8 +263,13 @@ def build(v, bend, bounds, resume_step=None):
     add(f"variable t_end       equal {_g(t_fill + t_wear)}   # s, end of the run")
     add(f"variable steps_fill  equal {fill_steps}")
     add(f"variable steps_total equal {total_steps}")
-    add('print "erodem dem: time step ${dt} s = contact time ${t_contact} s / '
-        f'{v["dem.steps_per_contact"]}; {total_steps} steps to t = ${{t_end}} s"')
+    if multirate:
+        add(f'print "erodem dem: multirate, free-flight step ${{dt}} s, wall contacts at '
+            f'{_g(c["dt_contact"])} s = contact time ${{t_contact}} s / '
+            f'{v["dem.steps_per_contact"]}; {total_steps} steps to t = ${{t_end}} s"')
+    else:
+        add('print "erodem dem: time step ${dt} s = contact time ${t_contact} s / '
+            f'{v["dem.steps_per_contact"]}; {total_steps} steps to t = ${{t_end}} s"')
     add("")
     alpha = coarse_graining(v)
     if alpha != 1.0:
@@ -265,7 +298,7 @@ def build(v, bend, bounds, resume_step=None):
         add(f"read_restart restart/{restart_name(resume_step)}")
         add("newton off")
         add("communicate single vel yes")
-    add(f"neighbor {_g(v['dem.skin'])} bin   # skin [m]: a performance setting (DESIGN.md)"
+    add(f"neighbor {_g(neighbor_skin(v))} bin   # skin [m]: a performance setting (DESIGN.md)"
         + (f"; x alpha = {_g(skin(v))} under coarsegraining" if alpha != 1.0 else ""))
     # bins of D/4: skin-sized bins over a 1 m box cost more to clear than the particles need
     # (LIGGGHTS multiplies binsize by alpha under coarse graining: given as D / (4 alpha))
@@ -282,8 +315,13 @@ def build(v, bend, bounds, resume_step=None):
     add(f"fix m3 all property/global gamman peratomtypepair 2 {_g(gp)} {_g(gw)} {_g(gw)} {_g(gw)}")
     add("fix m4 all property/global gammat peratomtypepair 2 0.0 0.0 0.0 0.0   # no tangential dashpot")
     add(f"fix m5 all property/global coefficientFriction peratomtypepair 2 {_g(mu)} {_g(mu)} {_g(mu)} {_g(mu)}")
-    add(f"pair_style gran model hooke/stiffness tangential history{surface}")
-    add("pair_coeff * *")
+    if multirate:
+        # fix multirate does not sub-step particle-particle contacts and refuses a pair style
+        # (they are < 0.003 % of particle-time on the default U-bend: docs/multirate.md)
+        add("pair_style none   # dem.stepping multirate: no particle-particle contacts")
+    else:
+        add(f"pair_style gran model hooke/stiffness tangential history{surface}")
+        add("pair_coeff * *")
     add("timestep ${dt}")
     if resume_step is not None:
         # read_restart starts the clock again; the uninterrupted run had step x dt here
@@ -303,9 +341,12 @@ def build(v, bend, bounds, resume_step=None):
     add(f"fix grav all gravity {_g(g_mag)} vector {' '.join(_g(x) for x in g_dir)}   # m/s^2, case gravity")
     if v["dem.gas"]:
         drag = "" if v["particles.drag"] == "difelice" else f" drag {v['particles.drag']}"
-        add(f"fix gas all cfd/frozen file ../field.h5 every {v['dem.gas_every']}{drag}   "
+        add(f"fix gas all cfd/frozen file ../field.h5 every {gas_every}{drag}   "
             "# drag, lift, Magnus, buoyancy, torque (eqs. 11-26), held between evaluations")
-    add("fix integr all nve/sphere" if sphere else "fix integr all nve/superquadric")
+    if multirate:
+        add(f"fix integr all multirate wall walls substeps {c['substeps']}   # docs/fix_multirate.md")
+    else:
+        add("fix integr all nve/sphere" if sphere else "fix integr all nve/superquadric")
     add("")
     add("# ---- wear on the wall from t_fill on (SIEM, eqs. 27-28) ----")
     add(f"fix wear all wear/siem mesh wall flow_pressure {_g(v['dem.flow_pressure'])} k 4.0 "
