@@ -131,10 +131,12 @@ MULTIRATE_SKIN_REACHES = 8.0
 
 def neighbor_skin(v):
     """The value of LIGGGHTS' `neighbor` command [m]: dem.skin, or under multirate stepping at
-    least MULTIRATE_SKIN_REACHES x particles.velocity x the free-flight step."""
+    least MULTIRATE_SKIN_REACHES x the flight speed (the gas bulk velocity, which the particles
+    approach, or their injection velocity if faster) x the free-flight step."""
     if v["dem.stepping"] != "multirate":
         return v["dem.skin"]
-    reach = v["particles.velocity"] * contact_settings(v)["dt"]
+    speed = max(v["gas.velocity"], v["particles.velocity"])
+    reach = speed * contact_settings(v)["dt"]
     return max(v["dem.skin"], MULTIRATE_SKIN_REACHES * reach)
 
 
