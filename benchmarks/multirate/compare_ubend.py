@@ -38,8 +38,8 @@ def particle_steps(log):
     rows = thermo_rows(log)
     total = 0.0
     for a, b in zip(rows, rows[1:]):
-        total += 0.5 * (a["v_inflight"] + b["v_inflight"]) * (b["Step"] - a["Step"])
-    return total, rows[-1]["v_t"]
+        total += 0.5 * (a["inflight"] + b["inflight"]) * (b["Step"] - a["Step"])
+    return total, rows[-1]["t"]
 
 
 def cpu_seconds(time_file):
@@ -50,6 +50,14 @@ def cpu_seconds(time_file):
         if "System time (seconds)" in line:
             sys_ = float(line.split(":")[-1])
     return user + sys_
+
+
+def loop_time(log):
+    t = float("nan")
+    for line in open(log):
+        if line.startswith("Loop time of"):
+            t = float(line.split()[3])
+    return t
 
 
 def multirate_taken(log):
@@ -72,10 +80,9 @@ def main():
     log_f, log_m = (os.path.join(c, "dem", "log.dem") for c in (fixed, multi))
     ps_f, t_end_f = particle_steps(log_f)
     ps_m_global, t_end_m = particle_steps(log_m)
-    with open(os.path.join(fixed, "case.toml")) as f:
-        pass
     taken, line = multirate_taken(log_m)
     cpu_f, cpu_m = cpu_seconds(t_fixed), cpu_seconds(t_multi)
+    loop_f, loop_m = loop_time(log_f), loop_time(log_m)
     print(f"simulated: fixed {t_end_f:.5g} s, multirate {t_end_m:.5g} s")
     print(f"multirate: {line}")
     print(f"particle-steps: fixed {ps_f:.4g}, multirate {taken:.4g} taken ({ps_m_global:.4g} global "
@@ -83,6 +90,8 @@ def main():
     print(f"CPU time (all stages run, children included): fixed {cpu_f:.1f} s = "
           f"{cpu_f / t_end_f:.4g} s per simulated s; multirate {cpu_m:.1f} s = "
           f"{cpu_m / t_end_m:.4g} s per simulated s: ratio {cpu_f / cpu_m:.2f}x")
+    print(f"dem stage loop (wall) time: fixed {loop_f:.1f} s, multirate {loop_m:.1f} s: ratio "
+          f"{loop_f / loop_m:.1f}x (wall times on a shared machine: compare the CPU ratio)")
     sf, sm = (json.load(open(os.path.join(c, "post", "summary.json"))) for c in (fixed, multi))
     a, sa = sf["total_wear_rate_m3_s"], sf["total_wear_rate_sem_m3_s"]
     b, sb = sm["total_wear_rate_m3_s"], sm["total_wear_rate_sem_m3_s"]
