@@ -8,6 +8,7 @@ list(APPEND ERODEM_POST_TESTS test_penetration)   # erodem-penetration (validati
 list(APPEND ERODEM_POST_TESTS test_committed_results)   # committed study results regenerate
 list(APPEND ERODEM_POST_TESTS test_wall_life)     # remaining wall life on synthetic fields
 list(APPEND ERODEM_POST_TESTS test_report_radius)   # report: bend radius (s/D), wall life section
+list(APPEND ERODEM_POST_TESTS test_report_shapes)   # report: shapes (Figs. 13-15, finding 4)
 foreach(t IN LISTS ERODEM_POST_TESTS)
   add_test(NAME post_${t}
            COMMAND ${ERODEM_PYTHON} -m unittest -v ${t}

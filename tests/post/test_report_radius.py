@@ -12,8 +12,9 @@ the same s/D but at a different bend angle (theta = S0 / (R/D + 1/2) rad: 57.3, 
 deg); the 10 mm patch inside the 41 mm plateau has exactly the plateau rate, so the hot-spot rate
 is H and the life 0.5 x 3 mm / H (hand values); sub-windows wobble by +-3 %, so the hot spot's
 relative s.e. is sd(0.97, 1.03, 0.97, 1.03) / 2 (computed here). Heights falling with R/D must
-give finding 4 "supported", rising heights "not supported"; a run whose sub-windows scatter by
-+-80 % must have its life refused with the reason.
+give finding R (bend radius; the paper's finding 4 is the shape one) "supported", rising heights
+"not supported"; a run whose sub-windows scatter by +-80 % must have its life refused with the
+reason.
 """
 
 import json
@@ -123,12 +124,12 @@ class RadiusStudy(unittest.TestCase):
         cls.tmp.cleanup()
 
     def f4(self):
-        return next(v for v in self.verdicts if v.finding == 4)
+        return next(v for v in self.verdicts if v.finding == "R")
 
-    def test_finding4_supported_with_its_numbers(self):
+    def test_finding_r_supported_with_its_numbers(self):
         v = self.f4()
         self.assertEqual(v.verdict, "supported")
-        self.assertIn("**Finding 4: supported.**", self.md)
+        self.assertIn("**Finding R: supported.**", self.md)
         self.assertIn("strict", v.reasons[1])
         for rod, h in zip(RODS, self.HEIGHTS):
             self.assertIn(f"R/D {rod:g}: {h:.3g} ±", v.reasons[0])
@@ -191,7 +192,7 @@ class RadiusFlips(unittest.TestCase):
         with tempfile.TemporaryDirectory() as root:
             names = build(root, (1e-9, 2e-9, 3e-9), wobbles=(0.8, 0.03, 0.03))
             path, verdicts = make_report(root)
-            v = next(x for x in verdicts if x.finding == 4)
+            v = next(x for x in verdicts if x.finding == "R")
             self.assertEqual(v.verdict, "not supported")
             with open(path, encoding="utf-8") as fh:
                 md = fh.read()
@@ -206,7 +207,7 @@ class RadiusFlips(unittest.TestCase):
                 if f.startswith("wear_"):
                     os.remove(os.path.join(root, "runs", names[1], "dem", f))
             _, verdicts = make_report(root)
-            v = next(x for x in verdicts if x.finding == 4)
+            v = next(x for x in verdicts if x.finding == "R")
             self.assertEqual(v.verdict, "not decided")
             self.assertIn(names[1], v.reasons[0])
 

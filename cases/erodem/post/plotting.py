@@ -122,9 +122,9 @@ def plot_wall_map(prof, path, title=""):
     plt.close(fig)
 
 
-def plot_map_panels(maps, path, title=""):
+def plot_map_panels(maps, path, title="", xlabel="bend angle theta (deg), 0 = bend inlet"):
     """Unrolled wall maps of several runs, one panel each, one colour scale.
-    maps = [(label, theta_edges, phi_edges, rate)]."""
+    maps = [(label, x_edges, phi_edges, rate)], x the bend angle unless xlabel says otherwise."""
     top = max([np.nanmax(r) for _, _, _, r in maps if np.any(np.isfinite(r))] or [1.0])
     fig, axes = plt.subplots(len(maps), 1, figsize=(9, 1.0 + 2.2 * len(maps)), sharex=True,
                              squeeze=False)
@@ -137,7 +137,7 @@ def plot_map_panels(maps, path, title=""):
         ax.set_yticklabels(["-180", "0 extr.", "180"], fontsize=8)
         ax.set_ylabel("phi (deg)", fontsize=9)
         ax.set_title(label, fontsize=9, loc="left")
-    axes[-1, 0].set_xlabel("bend angle theta (deg), 0 = bend inlet")
+    axes[-1, 0].set_xlabel(xlabel)
     cb = fig.colorbar(mesh, ax=axes[:, 0].tolist(), pad=0.02)
     cb.set_label("penetration rate (m/s)")
     cb.formatter.set_powerlimits((-2, 3))
@@ -164,6 +164,27 @@ def plot_sector_speed(x, curves, bend_angle_deg, path, title=""):
     ax.set_title(title or "mean particle speed per sector (band: ±1 s.e. of the samples)",
                  fontsize=10)
     ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=3)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=_DPI)
+    plt.close(fig)
+
+
+def plot_speed_extremes(x, curves, bend_angle_deg, path, title=""):
+    """Largest (solid) and smallest (dashed) particle speed per sector; curves = [(label,
+    vmax, vmin)] (Fig. 15)."""
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    _shade_zones(ax, bend_angle_deg)
+    for k, (label, vmax, vmin) in enumerate(curves):
+        color = f"C{k % 10}"
+        ax.plot(x, vmax, "-", label=f"{label}: largest", color=color, lw=1.3)
+        ax.plot(x, vmin, "--", label=f"{label}: smallest", color=color, lw=1.3)
+    ax.set_xlim(0.0, bend_angle_deg)
+    ax.set_ylim(bottom=0.0)
+    ax.set_xlabel("bend angle theta (deg), 0 = bend inlet")
+    ax.set_ylabel("particle speed (m/s)")
+    ax.set_title(title or "particle speed extremes per sector", fontsize=10)
+    ax.legend(fontsize=7, ncol=2)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=_DPI)

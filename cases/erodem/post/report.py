@@ -2,7 +2,8 @@
 
 Reads STUDY/study.json (erodem.post.report_study) and every run's wear files, logs and optional
 impact / particle dumps (erodem.post.report_run), decides the paper's findings 1-3 from the
-numbers (erodem.post.report_findings), draws the figures with the CSVs behind them
+numbers (erodem.post.report_findings; finding 4, the shapes, erodem.post.report_shapes; R, the
+bend radius, erodem.post.report_radius), draws the figures with the CSVs behind them
 (erodem.post.report_figures) and writes STUDY/report/report.md (or --out) with:
 study and machine, the verdicts with their numbers, the per-run zone table, convergence
 (first half of the window against the whole), run time, figures. Every wear rate is at the
@@ -27,8 +28,10 @@ from .report_figures import (SCALE_NOTE, Figure, extrados_figure, map_figure, pa
 from .report_findings import SIGMA, decide
 from .report_findings import compare as compare_values
 from .report_life import life_maps_figure, life_section_lines, run_life
-from .report_radius import (RADIUS, S_BIN_D, finding4, radius_figure, radius_runs,
+from .report_radius import (RADIUS, S_BIN_D, finding_radius, radius_figure, radius_runs,
                             radius_table_lines, s_curve)
+from .report_shapes import finding4 as finding4_shapes
+from .report_shapes import has_shapes, run_speeds, shape_figures, shape_runs, shapes_section_lines
 from .report_run import gas_timing, load_run
 from .report_study import SIZE, VELOCITY, load_study
 from .report_zones import ZONES_DEG
@@ -76,9 +79,11 @@ def optional(fn, name, title, *args):
         return Figure(name, title, note=f"not drawn: {e}")
 
 
-def figures(study, data, out, lives=None, curves=None):
+def figures(study, data, out, lives=None, curves=None, speeds=None):
     figs = []
     lives = lives or {}
+    if has_shapes(study):
+        figs += shape_figures(study, data, out, speeds or {})
     for sw in study.sweeps:
         rds = sorted((data[n] for n in sw.runs if n in data and data[n].has_wear),
                      key=lambda d: getattr(d.run, sw.vary))
@@ -262,7 +267,7 @@ def radius_section_lines(study, data, lives, curves, gas):
          "s/D = theta [rad] x (R/D + 1/2) (the extrados line is the circle of radius R + D/2), "
          f"in bins of {S_BIN_D:g} D for every geometry, and against the bend angle "
          "(figures radius_extrados*); the hot spot and its life use the same 10 mm patch at "
-         "every R/D. Finding 4 above decides from the hot spot.", ""]
+         "every R/D. Finding R above decides from the hot spot.", ""]
     if missing:
         L += [f"Missing runs (no wear data): {', '.join(missing)}.", ""]
     if rds:
@@ -270,7 +275,8 @@ def radius_section_lines(study, data, lives, curves, gas):
     return L
 
 
-def markdown(study, data, verdicts, figs, gas, out, tables, lives=None, curves=None):
+def markdown(study, data, verdicts, figs, gas, out, tables, lives=None, curves=None,
+             speeds=None):
     rel = lambda p: os.path.relpath(p, out)
     uname, ncpu = machine()
     now = datetime.datetime.now(datetime.timezone.utc)
@@ -295,9 +301,9 @@ def markdown(study, data, verdicts, figs, gas, out, tables, lives=None, curves=N
                  f"`{os.path.relpath(r.case_dir, study.root)}`"
                  + ("" if d.has_wear else f" ({d.note})") + " |")
     L += ["", ("## Findings of the paper (docs/model.md), decided from the numbers"
-               if all(v.finding <= 3 for v in verdicts) else
-               "## Findings, decided from the numbers (1-3: the paper's, docs/model.md; 4: "
-               "bend radius)"), ""]
+               if all(isinstance(v.finding, int) for v in verdicts) else
+               "## Findings, decided from the numbers (numbers: the paper's, docs/model.md; R: "
+               "bend radius, erodem's question)"), ""]
     L += findings_lines(verdicts)
     L += ["", "## Per run: zone peaks, total wear rate, impacts, window, run time", "",
           "Zone peak = the bin of largest extrados rate in the zone (m/s, ± 1 s.e. batch means); "
@@ -307,6 +313,8 @@ def markdown(study, data, verdicts, figs, gas, out, tables, lives=None, curves=N
     if lives is not None:
         L += life_section_lines(data, lives, _f)
     L += radius_section_lines(study, data, lives or {}, curves or {}, gas)
+    if has_shapes(study):
+        L += shapes_section_lines(study, data, speeds or {}, _f)
     if study.checks:
         L += ["## Checks", "", "Scaled to the paper's feed, against the first run of each "
               "check:", ""] + check_lines(study, data) + [""]
@@ -377,7 +385,13 @@ def markdown(study, data, verdicts, figs, gas, out, tables, lives=None, curves=N
           "(s.e. of the sub-windows' zone-peak angles) and not so later at higher velocity "
           "among the others; supported = total strict and both angle rules; partly = total at "
           "least loose or both angle rules; else not supported.",
-          "- F4, bend-radius sweep (erodem's question, not the paper's): trend test "
+          "- F4, shape check (the paper's section 3.4): trend test 'increasing' on the total "
+          "over sphere -> oblate -> prolate; zone-mean rates of both ellipsoids above the "
+          "sphere's in zones 2 and 3, each significant; supported = order strict and all four "
+          "zone differences significant; partly = the order passes (strict, loose or no s.e.) "
+          "or the zone differences do (all significant, or all the claimed way without s.e.); "
+          "else not supported. The speed loss in the bend is shown, not deciding.",
+          "- FR, bend-radius sweep (erodem's question, not the paper's): trend test "
           "'decreasing' on the hot spot's penetration rate (5 mm patch, paper's feed, "
           "batch-means s.e.) against R/D ascending; supported = strict; partly = loose or no "
           "s.e.; else not supported. The extrados peak in equal s/D bins and the total are "
@@ -407,22 +421,28 @@ def make_report(study_dir, out=None, bin_deg=binning.DEFAULT_BIN_DEG,
     rds, _ = radius_runs(study, data)
     if rds is not None:
         curves = {d.run.name: s_curve(d, band_deg) for d in rds}
-        verdicts.append(finding4(study, data, lives, curves))
-    figs, gas = figures(study, data, out, lives, curves)
+        verdicts.append(finding_radius(study, data, lives, curves))
+    speeds = {}
+    if has_shapes(study):
+        speeds = run_speeds(shape_runs(study, data)[0].values())
+        verdicts.insert(3, finding4_shapes(study, data, speeds))
+    figs, gas = figures(study, data, out, lives, curves, speeds)
     tables = write_tables(study, data, out)
     with open(os.path.join(out, "findings.json"), "w", encoding="utf-8") as f:
         json.dump([{"finding": v.finding, "verdict": v.verdict, "claim": v.claim,
                     "reasons": v.reasons, "per_run": v.per_run} for v in verdicts], f, indent=2)
         f.write("\n")
-    return markdown(study, data, verdicts, figs, gas, out, tables, lives, curves), verdicts
+    return (markdown(study, data, verdicts, figs, gas, out, tables, lives, curves, speeds),
+            verdicts)
 
 
 def main(argv=None):
     p = argparse.ArgumentParser(
         prog="erodem-report",
-        description="Report of a study (STUDY/study.json, schema erodem.study): findings 1-3 "
-                    "decided from the numbers, zone peaks, convergence, run time and figures "
-                    "with their CSVs. Writes STUDY/report/report.md (docs/report.md).")
+        description="Report of a study (STUDY/study.json, schema erodem.study): the "
+                    "paper's findings (1-3; 4 with a shapes check) and erodem's (R) decided "
+                    "from the numbers, zone peaks, convergence, run time and figures with their "
+                    "CSVs. Writes STUDY/report/report.md (docs/report.md).")
     p.add_argument("study", metavar="STUDY_DIR", help="study directory holding study.json")
     p.add_argument("--out", help="output directory (default STUDY/report)")
     p.add_argument("--bin-deg", type=float, default=binning.DEFAULT_BIN_DEG,

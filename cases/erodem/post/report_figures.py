@@ -49,8 +49,9 @@ def label(rd, vary=None):
     return r.name
 
 
-def extrados_figure(out, name, title, rds, vary=None):
-    """Extrados wear rate of several runs vs bend angle, +-1 s.e. bands (Figs. 7, 9a)."""
+def extrados_figure(out, name, title, rds, vary=None, labels=None):
+    """Extrados wear rate of several runs vs bend angle, +-1 s.e. bands (Figs. 7, 9a, 13);
+    labels: {run name: legend label} in place of label(rd, vary)."""
     if not rds:
         return Figure(name, title, note="no run with wear data")
     mid = rds[0].prof.extrados.mid
@@ -66,11 +67,14 @@ def extrados_figure(out, name, title, rds, vary=None):
         p = column_prefix(d.run.name)
         header += [f"{p}_rate_m_s", f"{p}_rate_sem_m_s"]
         cols += [rate, sem if sem is not None else np.full(len(rate), np.nan)]
-        curves.append((f"{label(d, vary)} ({d.n_sub} sub-windows)", rate, sem, d.n_sub))
+        lbl = labels[d.run.name] if labels else label(d, vary)
+        curves.append((f"{lbl} ({d.n_sub} sub-windows)", rate, sem, d.n_sub))
     meta = {"curve": "extrados wear rate (|phi| <= band/2), sum W / (sum area * window) per bin",
             "scaling": SCALE_NOTE, "sem": "batch means over sub-windows, std/sqrt(K)"}
     meta.update({f"run {column_prefix(d.run.name)}": f"{d.run.case_dir}, rate_scale "
                  f"{d.scale:.6g}" for d in rds})
+    if labels:
+        meta.update({f"label {column_prefix(d.run.name)}": labels[d.run.name] for d in rds})
     png, csv = os.path.join(out, f"{name}.png"), os.path.join(out, f"{name}.csv")
     write_csv(csv, header, cols, meta)
     plotting.plot_compare(mid, curves, rds[0].bend.angle_deg, png,
@@ -78,11 +82,12 @@ def extrados_figure(out, name, title, rds, vary=None):
     return Figure(name, title, png, csv)
 
 
-def map_figure(out, name, title, rds, vary):
-    """Unrolled wall maps of a sweep on one colour scale (Fig. 6)."""
+def map_figure(out, name, title, rds, vary, labels=None):
+    """Unrolled wall maps of a sweep on one colour scale (Figs. 6, 14a); labels as in
+    extrados_figure."""
     if not rds:
         return Figure(name, title, note="no run with wear data")
-    maps = [(label(d, vary), d.prof.map_theta_edges, d.prof.map_phi_edges,
+    maps = [(labels[d.run.name] if labels else label(d, vary), d.prof.map_theta_edges, d.prof.map_phi_edges,
              d.prof.map_rate * d.scale) for d in rds]
     cols = [[], [], [], [], [], []]
     for lbl, te, pe, rate in maps:

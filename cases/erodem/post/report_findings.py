@@ -42,7 +42,7 @@ SIGMA = 2.0   # a difference is significant beyond SIGMA combined standard error
 
 @dataclass
 class Verdict:
-    finding: int
+    finding: object      # 1-5: the paper's findings (docs/model.md); "R": bend radius
     claim: str
     verdict: str
     reasons: list = field(default_factory=list)   # lines with the deciding numbers

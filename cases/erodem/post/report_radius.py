@@ -13,7 +13,8 @@ R/D 3.25 (1.875 x; along the axis the ratio is R: 2.17 x). The extrados band's t
 (|phi| <= band / 2, as everywhere in the report) are binned in s/D bins of one width for all
 geometries (S_BIN_D), so a peak is averaged over the same length of wall at every R/D.
 
-Finding 4 (erodem's question, not one of the paper's findings): "a larger bend radius lengthens
+Finding R (erodem's question, not one of the paper's findings, so not numbered like them: the
+paper's finding 4 is the shape finding of report_shapes): "a larger bend radius lengthens
 the wall life". Rule: the hot spot's penetration rate (report_life: averaged over the same 10 mm
 patch at every R/D, at the paper's mass flow, batch-means s.e.) against R/D ascending, trend
 test 'decreasing' of report_findings (2 combined s.e.): strict -> supported; loose or no s.e.
@@ -36,7 +37,7 @@ from .report_figures import SCALE_NOTE, Figure
 
 RADIUS = "r_over_d"
 S_BIN_D = 0.25              # bin width along the extrados, pipe diameters (~ 10 mm at D 41 mm)
-FINDING = 4
+FINDING = "R"
 
 
 def extrados_s_over_d(theta_deg, r_over_d):
@@ -108,7 +109,7 @@ def _pm(v, s):
     return f"{v:.3g} ± {s:.2g}" if math.isfinite(s) else f"{v:.3g} (no s.e.)"
 
 
-def finding4(study, data, lives, curves):
+def finding_radius(study, data, lives, curves):
     claim = ("a larger bend radius lengthens the wall life: the hot spot's penetration rate "
              "(the same 10 mm patch at every R/D) decreases as R/D grows")
     rds, missing = radius_runs(study, data)
