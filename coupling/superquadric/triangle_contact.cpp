@@ -62,12 +62,16 @@ double distance_to_surface(const Shape& s, const Vec3& x, const Vec3& n, double 
   return 0.5 * (lo + hi);
 }
 
-// Is the point p (in the triangle's plane) inside the triangle (v, normal n)?
-bool inside_triangle(const std::array<Vec3, 3>& v, const Vec3& n, const Vec3& p) {
+// Is the point p (in the triangle's plane) inside the triangle v? Tested against the normal of the
+// vertices' own winding, not the contact normal: the wall fix turns that towards the particle, so
+// a particle behind the mesh's facet normal (inside a pipe whose STL normals point out of it) sees
+// the vertices clockwise, and every inside point would fail a test against it.
+bool inside_triangle(const std::array<Vec3, 3>& v, const Vec3& p) {
+  const Vec3 w = (v[1] - v[0]).cross(v[2] - v[0]);
   for (int i = 0; i < 3; ++i) {
     const Vec3& a = v[i];
     const Vec3& b = v[(i + 1) % 3];
-    if ((b - a).cross(p - a).dot(n) < 0) return false;
+    if ((b - a).cross(p - a).dot(w) < 0) return false;
   }
   return true;
 }
@@ -106,7 +110,7 @@ WallContact triangle_contact(const Shape& s, const Pose& pose, const Triangle& t
   // bisection that costs nothing (bounding_radius scans the surface, far too slow per contact).
   const double reach = 2 * std::sqrt(s.a * s.a + s.b * s.b + s.c * s.c);
   const Vec3 q = p * (plane_level / p.dot(n));
-  if (plane_level < 0 && inside_triangle(v, n, q)) {
+  if (plane_level < 0 && inside_triangle(v, q)) {
     best.kind = ContactKind::Face;
     best.overlap = depth;
     best.normal = n;

@@ -49,6 +49,43 @@ sq::Quat random_rotation(std::mt19937_64& rng) {
 
 } // namespace
 
+// The wall fix turns the normal towards the particle's side; a particle behind the facet's own
+// winding normal (inside a pipe whose STL normals point outwards, as erodem's wall.stl) must get
+// the same face contact: the vertices wound clockwise about the contact normal, the sphere limit
+// against the closest point as above. (A winding-dependent inside test missed every face contact
+// there until the centre crossed the plane.)
+TEST(TriangleContact, FaceContactDoesNotDependOnTheVertexWinding) {
+  const double r = 1e-3;
+  const sq::Shape sphere{r, r, r, 2, 2};
+  const sq::Shape oblate{1.2e-3, 1.2e-3, 0.6e-3, 2, 2};
+  sq::Triangle cw;   // (0,0,0), (0,3,0), (4,0,0) mm: clockwise seen from +z, the particle's side
+  cw.v = {Vec3(0, 0, 0), Vec3(0, 3e-3, 0), Vec3(4e-3, 0, 0)};
+  cw.n = Vec3(0, 0, 1);
+  ASSERT_LT((cw.v[1] - cw.v[0]).cross(cw.v[2] - cw.v[0]).dot(cw.n), 0);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> ux(0.2e-3, 2.0e-3), uy(0.2e-3, 1.2e-3), uz(0.3e-3, 0.55e-3);
+  int faces = 0;
+  for (int k = 0; k < 500; ++k) {
+    const sq::Pose pose{Vec3(ux(rng), uy(rng), uz(rng)), random_rotation(rng)};
+    // sphere: the face below the centre (inside the triangle: x/4 + y/3 < 1 holds for the sample)
+    const sq::WallContact c = sq::triangle_contact(sphere, pose, cw);
+    ASSERT_EQ(c.kind, sq::ContactKind::Face) << k;
+    EXPECT_NEAR(c.overlap, r - pose.x.z(), 1e-9 * r) << k;
+    EXPECT_NEAR((c.normal - cw.n).norm(), 0.0, 1e-12) << k;
+    // oblate: the same contact (kind, overlap, normal) as with the counter-clockwise winding
+    sq::Triangle ccw = cw;
+    std::swap(ccw.v[1], ccw.v[2]);
+    const sq::WallContact e = sq::triangle_contact(oblate, pose, cw);
+    const sq::WallContact e_ccw = sq::triangle_contact(oblate, pose, ccw);
+    ASSERT_NE(e.kind, sq::ContactKind::None) << k;   // uz < c: the body reaches the plane
+    EXPECT_EQ(e.kind, e_ccw.kind) << k;
+    EXPECT_NEAR(e.overlap, e_ccw.overlap, 1e-12 * r) << k;
+    EXPECT_NEAR((e.normal - e_ccw.normal).norm(), 0.0, 1e-9) << k;
+    faces += e.kind == sq::ContactKind::Face;
+  }
+  EXPECT_GT(faces, 100);
+}
+
 TEST(TriangleContact, SphereLimitIsTheClosestPointContact) {
   const double r = 1e-3;
   const sq::Shape sphere{r, r, r, 2, 2};
