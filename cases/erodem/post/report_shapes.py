@@ -370,7 +370,7 @@ def shapes_section_lines(study, data, speeds, fmt):
         t = d.timing
         per_ps = (t.core_s_per_particle_step if t.steps > 0 and t.mean_in_flight > 0
                   else math.nan)
-        zs = " | ".join(f"{_pm(z.peak, z.peak_sem)} at {fmt(z.peak_deg, '.0f')} deg | "
+        zs = " | ".join(f"{_pm(z.peak, z.peak_sem)} at {fmt(z.peak_deg, '.1f')} deg | "
                         f"{_pm(z.mean, z.mean_sem)}" for z in d.zones)
         L.append(f"| {d.run.name} | {shape_label(study, d.run.name)} | "
                  f"{_pm(d.total, d.total_sem)} | {zs} | {sp_s} | {ov_s} | "
