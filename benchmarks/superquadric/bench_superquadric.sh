@@ -46,7 +46,7 @@ trap 'rm -rf "$work"' EXIT
 echo "machine      $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
 echo "load average $(cut -d' ' -f1-3 /proc/loadavg) (start)"
 echo "case         $run_dir"
-setup=$(PYTHONPATH="$top/cases:$top/flowfield_export" /usr/bin/python3 "$here/make_sq_bench.py" "$run_dir" "$work" --particles "$particles")
+setup=$(PYTHONPATH="$top/cases:$top/flowfield_export:$top/benchmarks/cfd_frozen" /usr/bin/python3 "$here/make_sq_bench.py" "$run_dir" "$work" --particles "$particles")
 echo "setup        $setup"
 echo "timed steps  $steps per run (after 200 warm-up steps), 1 rank, best of $repeat"
 

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Writes the inputs of the ellipsoid-vs-sphere benchmark (bench_superquadric.sh; not a test).
 
-  make_sq_bench.py RUN_DIR OUT_DIR [--particles N] [--warm W] [--seed S]
+  PYTHONPATH=cases:flowfield_export:benchmarks/cfd_frozen \
+      make_sq_bench.py RUN_DIR OUT_DIR [--particles N] [--warm W] [--seed S]
 
 RUN_DIR is a solved erodem U-bend case (geometry/wall.stl, geometry/outlet.stl,
 geometry/bend.json, field.h5, case.toml); it is only read. OUT_DIR receives one data file and
@@ -28,15 +29,11 @@ import argparse
 import json
 import math
 import os
-import sys
 
 import numpy as np
+from make_ubend_bench import spread, stage_defaults  # the U-bend benchmark's (PYTHONPATH)
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "cfd_frozen"))
-from make_ubend_bench import spread, stage_defaults  # noqa: E402  (the U-bend benchmark's)
-
-from erodem.case import dem_script, particle_shape  # noqa: E402  (PYTHONPATH: cases/)
+from erodem.case import dem_script, particle_shape  # PYTHONPATH: cases/
 
 SHAPES = {"sphere": None, "sq_sphere": ("superquadric", 1.0),
           "oblate": ("oblate", 1 / math.sqrt(2.0)), "prolate": ("prolate", 2.0)}
