@@ -15,6 +15,9 @@
 // `every N`: the forces are evaluated on steps that are multiples of N (and in every run's setup,
 // and on a particle's first step) and held in between. The held force/torque and the per-atom
 // output columns are fix property/atom vectors, so they migrate with the particle and restart.
+// `dispersion drw|crw`: every force sees u_f + u', u' the particle's turbulent fluctuation
+// (fluctuation(), physics/dispersion.h); its eddy state is a third property/atom. A DRW eddy that
+// ends between two evaluations of `every N` triggers an evaluation of that particle at once.
 #include "fix_cfd_frozen.h"
 
 #include <cmath>
@@ -32,6 +35,7 @@
 #include "force.h"
 #include "modify.h"
 #include "physics/buoyancy.h"
+#include "physics/dispersion.h"
 #include "physics/drag.h"
 #include "physics/lift.h"
 #include "physics/torque.h"
@@ -44,6 +48,9 @@ namespace {
 
 using erodem::physics::Vec3;
 constexpr const char* kStyle = "fix cfd/frozen";
+// A DRW eddy ends when less than half a step of it is left: it lasts its eddy-interaction time
+// rounded to whole steps (at least one), free of the round-off of summing dt.
+constexpr double kEddyEnd = 0.5;
 
 std::string num(double x) {
   char buf[32];
@@ -101,6 +108,25 @@ const KeywordTable<CfdFrozenOptions>& FixCfdFrozen::keywords() {
           {{"every", {integer_at_least("N", 1)}, "-", "1",
             "re-evaluate the gas forces on steps that are multiples of N, hold them in between"},
            [](O& o, const Values& v) { o.every = static_cast<int>(v[0].integer); }},
+          {{"dispersion", {choice({"off", "drw", "crw"})}, "-", "off",
+            "turbulent dispersion: discrete (eddy-interaction) or continuous (Langevin) random walk"},
+           [](O& o, const Values& v) {
+             o.dispersion = v[0].word == "drw"   ? O::Dispersion::Drw
+                            : v[0].word == "crw" ? O::Dispersion::Crw
+                                                 : O::Dispersion::Off;
+           }},
+          {{"lagrangian_time", {positive("C")}, "-", "0.15",
+            "C_L of the Lagrangian time T_L = C_L k/eps (DRW eddy lifetime 2 T_L)"},
+           [](O& o, const Values& v) { o.lagrangian_time = v[0].number; }},
+          {{"crossing", {choice({"yes", "no"})}, "-", "yes",
+            "eddy crossing time L_e/|u_rel| limits the eddy-interaction time"},
+           [](O& o, const Values& v) { o.crossing = v[0].word == "yes"; }},
+          {{"fluctuation", {choice({"components", "random_direction"})}, "-", "components",
+            "DRW draw: 2k/3 per component, or OpenFOAM's sqrt(2k/3) N(0,1) along a random direction"},
+           [](O& o, const Values& v) { o.random_direction = v[0].word == "random_direction"; }},
+          {{"seed", {integer_at_least("S", 1)}, "-", "1",
+            "seed of the per-particle random stream (with the atom tag and the eddy counter)"},
+           [](O& o, const Values& v) { o.seed = v[0].integer; }},
       });
   return table;
 }
@@ -149,6 +175,10 @@ FixCfdFrozen::FixCfdFrozen(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
                        options_.file + " does not contain; export it with vorticity or turn it off")
                           .c_str());
   }
+  if (options_.dispersion != CfdFrozenOptions::Dispersion::Off && !field_->has_turbulence())
+    error->all(FLERR, (std::string(kStyle) + ": dispersion needs k and epsilon, which " +
+                       options_.file + " does not contain; export them or use dispersion off")
+                          .c_str());
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, (std::string(kStyle) +
                        ": needs per-particle radius and mass (atom_style sphere or granular)")
@@ -171,6 +201,7 @@ FixCfdFrozen::FixCfdFrozen(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
   hint_name_ = std::string("cfd_frozen_hint_") + id;
   state_name_ = std::string("cfd_frozen_state_") + id;
   held_name_ = std::string("cfd_frozen_held_") + id;
+  eddy_name_ = std::string("cfd_frozen_eddy_") + id;
 }
 
 FixCfdFrozen::~FixCfdFrozen() = default;
@@ -191,9 +222,11 @@ void FixCfdFrozen::post_create() {
     for (auto& w : words) args.push_back(&w[0]);
     modify->add_fix_property_atom(static_cast<int>(args.size()), args.data(), style);
   }
-  const std::pair<const std::string*, int> vectors[] = {{&state_name_, kColumns},
-                                                         {&held_name_, kHeldColumns}};
+  const bool dispersion = options_.dispersion != CfdFrozenOptions::Dispersion::Off;
+  const std::pair<const std::string*, int> vectors[] = {
+      {&state_name_, kColumns}, {&held_name_, kHeldColumns}, {&eddy_name_, kEddyColumns}};
   for (const auto& [name, columns] : vectors) {
+    if (name == &eddy_name_ && !dispersion) continue;
     if (modify->find_fix_property(name->c_str(), "property/atom", "vector", columns, 0, style,
                                   false))
       continue;
@@ -211,6 +244,7 @@ void FixCfdFrozen::pre_delete(bool unfixflag) {
   if (modify->find_fix_id(hint_name_.c_str())) modify->delete_fix(hint_name_.c_str());
   if (modify->find_fix_id(state_name_.c_str())) modify->delete_fix(state_name_.c_str());
   if (modify->find_fix_id(held_name_.c_str())) modify->delete_fix(held_name_.c_str());
+  if (modify->find_fix_id(eddy_name_.c_str())) modify->delete_fix(eddy_name_.c_str());
 }
 
 void FixCfdFrozen::init() {
@@ -220,6 +254,10 @@ void FixCfdFrozen::init() {
       state_name_.c_str(), "property/atom", "vector", kColumns, 0, style));
   held_ = static_cast<LAMMPS_NS::FixPropertyAtom*>(modify->find_fix_property(
       held_name_.c_str(), "property/atom", "vector", kHeldColumns, 0, style));
+  eddy_ = options_.dispersion == CfdFrozenOptions::Dispersion::Off
+              ? nullptr
+              : static_cast<LAMMPS_NS::FixPropertyAtom*>(modify->find_fix_property(
+                    eddy_name_.c_str(), "property/atom", "vector", kEddyColumns, 0, style));
   array_atom = state_->array_atom;
   gravity_ = nullptr;
   if (options_.buoyancy) {
@@ -239,6 +277,19 @@ void FixCfdFrozen::log_settings() const {
   char gas[160];
   std::snprintf(gas, sizeof gas, "rho = %.6g kg/m3 (%s), mu = %.6g Pa s (%s)", rho_,
                 options_.rho ? "given" : "file", mu_, options_.mu ? "given" : "file");
+  std::string disp = "off";
+  if (options_.dispersion != CfdFrozenOptions::Dispersion::Off) {
+    char b[200];
+    std::snprintf(b, sizeof b, "%s (T_L = %.4g k/eps, crossing %s%s, seed %lld)",
+                  options_.dispersion == CfdFrozenOptions::Dispersion::Drw ? "drw" : "crw",
+                  options_.lagrangian_time, options_.crossing ? "yes" : "no",
+                  options_.dispersion == CfdFrozenOptions::Dispersion::Drw
+                      ? (options_.random_direction ? ", fluctuation random_direction"
+                                                   : ", fluctuation components")
+                      : "",
+                  options_.seed);
+    disp = b;
+  }
   const std::string text =
       std::string(kStyle) + " " + id + ": " + field_->source() + "; " + gas + "; drag " + drag +
       ", lift " + (options_.lift ? "saffman_mei" : "off") + ", magnus " +
@@ -247,7 +298,7 @@ void FixCfdFrozen::log_settings() const {
       (superquadric_ ? " (superquadrics: every force on the volume-equivalent diameter, drag "
                        "with the sphericities at the current orientation)"
                      : "") +
-      ", every " +
+      ", dispersion " + disp + ", every " +
       std::to_string(options_.every) +
       (options_.every > 1 ? " (forces re-evaluated every " + std::to_string(options_.every) +
                                 " steps, held in between)"
@@ -284,7 +335,9 @@ void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s, double* held) {
   // Coarse-graining ratio alpha (docs/model.md eqs. 31-34): LIGGGHTS' per-type factor, 1 unless a
   // coarse-graining command set it; the correlations then act on the originals d/alpha.
   const double alpha = force->cg(atom->type[i]);
-  const Vec3 slip = gas.U - Vec3{v[i][0], v[i][1], v[i][2]};
+  const Vec3 vi{v[i][0], v[i][1], v[i][2]};
+  // Turbulent dispersion: every force sees the gas velocity plus the particle's fluctuation.
+  const Vec3 slip = (eddy_ && !outside ? gas.U + fluctuation(i, gas, h, vi) : gas.U) - vi;
   const erodem::superquadric::DragShape* shape =
       superquadric_ ? &drag_shapes_->get({atom->shape[i][0], atom->shape[i][1], atom->shape[i][2],
                                           atom->blockiness[i][0], atom->blockiness[i][1]})
@@ -339,6 +392,63 @@ void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s, double* held) {
   held[kHeldEvaluated] = 1.0;
 }
 
+// The fluctuation u' particle i sees at this evaluation (docs/fix_cfd_frozen.md "Turbulent
+// dispersion"). DRW: a new eddy when the last one has ended (time left <= 0, set by post_force),
+// else the held u'. CRW: the Ornstein-Uhlenbeck process advanced from its last update to this
+// step, plus the well-mixed drift. The slip relative to the eddy (crossing time) is taken with the
+// fluctuation the particle has seen so far, as OpenFOAM's stochasticDispersionRAS does.
+Vec3 FixCfdFrozen::fluctuation(int i, const erodem::field::GasSample& gas, erodem::field::Hint tet,
+                               const Vec3& v) {
+  namespace ph = erodem::physics;
+  using ph::operator+;
+  using ph::operator-;
+  using ph::operator*;
+  double* e = eddy_->array_atom[i];
+  Vec3 u{e[kEddyUX], e[kEddyUX + 1], e[kEddyUX + 2]};
+  const double k = gas.k, eps = gas.epsilon;
+  if (!(k > 0.0) || !(eps > 0.0)) {  // no turbulence here (e.g. a laminar region): no fluctuation
+    for (int c = 0; c < 3; ++c) e[kEddyUX + c] = 0.0;
+    // A new eddy (DRW) or a fresh stationary draw (CRW) where turbulence is met again; the draw
+    // counter keeps running (DRW) so that draws are never repeated.
+    e[kEddyClock] = options_.dispersion == CfdFrozenOptions::Dispersion::Drw ? 0.0 : -1.0;
+    return {0.0, 0.0, 0.0};
+  }
+  const double sigma2 = ph::fluctuation_variance(k);
+  const Vec3 rel = gas.U + u - v;
+  const double slip = std::sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]);
+  const double t_int =
+      ph::eddy_interaction_time(options_.lagrangian_time, k, eps, slip, options_.crossing);
+  const auto seed = static_cast<std::uint64_t>(options_.seed);
+  const auto tag = static_cast<std::uint64_t>(atom->tag[i]);
+  if (options_.dispersion == CfdFrozenOptions::Dispersion::Drw) {
+    if (e[kEddyClock] <= kEddyEnd * update->dt) {  // ended (or none yet): a new eddy
+      e[kEddyDraws] += 1.0;
+      u = ph::eddy_fluctuation(
+          ph::counter_normals(seed, tag, static_cast<std::uint64_t>(e[kEddyDraws])), sigma2,
+          options_.random_direction);
+      e[kEddyClock] = t_int;
+    }
+  } else {
+    const double step = static_cast<double>(update->ntimestep);
+    if (e[kEddyDraws] == 0.0 || e[kEddyClock] < 0.0) {  // (re)entering turbulence: a draw from
+      e[kEddyDraws] += 1.0;                                 // the stationary state
+      u = ph::eddy_fluctuation(
+          ph::counter_normals(seed, tag, static_cast<std::uint64_t>(e[kEddyDraws])), sigma2, false);
+    } else if (step > e[kEddyClock]) {
+      const double dt = (step - e[kEddyClock]) * update->dt;
+      e[kEddyDraws] += 1.0;
+      const auto n = ph::counter_normals(seed, tag, static_cast<std::uint64_t>(e[kEddyDraws]));
+      const double T = 0.5 * t_int;  // the OU integral time: T_L, or half the crossing time
+      const Vec3 grad = (2.0 / 3.0) * field_->k_gradient(tet);  // grad sigma^2
+      const Vec3 drift = ph::well_mixed_drift(u, sigma2, grad);
+      for (int c = 0; c < 3; ++c) u[c] = ph::ou_step(u[c], sigma2, T, dt, n[c]) + drift[c] * dt;
+    }
+    e[kEddyClock] = step;
+  }
+  for (int c = 0; c < 3; ++c) e[kEddyUX + c] = u[c];
+  return u;
+}
+
 // Evaluates the particles that are due (all of them every `every` steps and in setup; a particle
 // without an evaluation yet, e.g. just inserted, at once), then applies every particle's held
 // forces. With every 1 all particles are evaluated every step.
@@ -358,6 +468,13 @@ void FixCfdFrozen::post_force(int) {
   reduced_ = false;  // the force sums for thermo are formed on demand (compute_vector)
   double outside_now = 0.0;
 
+  // DRW: an eddy's clock runs every step (not in setup, which is not a time step); a particle
+  // whose eddy ends on a held step is evaluated at once, so a hold never outlasts an eddy.
+  double** eddy = eddy_ && options_.dispersion == CfdFrozenOptions::Dispersion::Drw
+                      ? eddy_->array_atom
+                      : nullptr;
+  const double dt = update->dt;
+
   for (int i = 0; i < nlocal; ++i) {
     double* h = held[i];
     if (!(mask[i] & groupbit)) {
@@ -365,7 +482,10 @@ void FixCfdFrozen::post_force(int) {
       for (int c = 0; c < kHeldColumns; ++c) h[c] = 0.0;
       continue;
     }
-    if (due || h[kHeldEvaluated] == 0.0) evaluate(i, g, state[i], h);
+    bool eddy_ended = false;
+    if (eddy && !in_setup_ && eddy[i][kEddyClock] > kEddyEnd * dt)
+      eddy_ended = (eddy[i][kEddyClock] -= dt) <= kEddyEnd * dt;
+    if (due || eddy_ended || h[kHeldEvaluated] == 0.0) evaluate(i, g, state[i], h);
     // The held-step path: one 64-byte row read, force and torque added.
     for (int k = 0; k < 3; ++k) f[i][k] += h[kHeldForceX + k];
     if (apply_torque)

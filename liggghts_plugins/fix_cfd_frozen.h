@@ -3,11 +3,15 @@
 //   fix ID group cfd/frozen file FIELD.h5 [drag difelice|schiller_naumann|holzer_sommerfeld|off]
 //       [lift saffman_mei|off] [magnus oesterle_dinh|off] [buoyancy yes|no]
 //       [torque rubinow_keller|off] [rho R] [mu M] [every N]
+//       [dispersion off|drw|crw] [lagrangian_time C] [crossing yes|no]
+//       [fluctuation components|random_direction] [seed S]
 //
 // Every step (post_force) each particle of the group gets drag, Saffman-Mei lift, Magnus lift,
 // buoyancy and the fluid torque of the paper (docs/model.md eqs. 11-26), from the gas state
 // interpolated at its centre; with `every N` the gas state and the forces are re-evaluated on
 // steps that are multiples of N and held (per particle, migrating with it) in between.
+// `dispersion drw|crw` adds a turbulent fluctuation u' (from k, epsilon; physics/dispersion.h) to
+// the gas velocity every force sees, with per-particle eddy state in a property/atom.
 // Superquadric particles (atom_style superquadric) take drag holzer_sommerfeld with their
 // sphericities at their current orientation and the volume-equivalent diameter for every force.
 // This class only adapts: keywords, particle loop, per-particle state,
@@ -49,6 +53,11 @@ struct CfdFrozenOptions {
   std::optional<double> rho;     // gas density [kg/m3]; empty: from the file
   std::optional<double> mu;      // gas dynamic viscosity [Pa s]; empty: from the file
   int every;                     // re-evaluate the gas forces on steps that are multiples of this
+  enum class Dispersion { Off, Drw, Crw } dispersion;
+  double lagrangian_time;        // C_L of T_L = C_L k/eps (physics/dispersion.h)
+  bool crossing;                 // eddy crossing time limits the eddy-interaction time
+  bool random_direction;         // DRW draw: OpenFOAM's |u'| along a random direction
+  long long seed;                // key of the per-particle counter-based random stream
 };
 
 class FixCfdFrozen : public LAMMPS_NS::Fix {
@@ -76,6 +85,11 @@ class FixCfdFrozen : public LAMMPS_NS::Fix {
   // force and torque applied, the outside flag, and 1 once the particle has been evaluated.
   enum Held { kHeldForceX = 0, kHeldTorqueX = 3, kHeldOutside = 6, kHeldEvaluated = 7,
               kHeldColumns = 8 };
+  // Per-atom eddy state of `dispersion` (property/atom cfd_frozen_eddy_ID, dumpable as
+  // f_cfd_frozen_eddy_ID[1..5]): the fluctuation u' the particle sees [m/s]; DRW: the time left in
+  // the current eddy [s], CRW: the step of the last Ornstein-Uhlenbeck update; the number of
+  // draws so far (the random stream's counter; 0 = no eddy yet).
+  enum Eddy { kEddyUX = 0, kEddyClock = 3, kEddyDraws = 4, kEddyColumns = 5 };
   // Global output vector (f_ID[1..8] in thermo), 0-based here.
   enum Output { kSumDragX = 0, kSumLiftX = 3, kNowOutside = 6, kStepsOutside = 7, kOutputs = 8 };
 
@@ -84,6 +98,10 @@ class FixCfdFrozen : public LAMMPS_NS::Fix {
   // Samples the gas at particle i and writes its forces into its output row `out` (kColumns)
   // and its held row `held` (kHeldColumns). Aborts on a non-finite force.
   void evaluate(int i, const erodem::physics::Vec3& g, double* out, double* held);
+  // The gas fluctuation particle i sees now (updates its eddy row), from the gas sample at its
+  // centre, the tet it is in and its velocity. Zero without dispersion or turbulence.
+  erodem::physics::Vec3 fluctuation(int i, const erodem::field::GasSample& gas,
+                                    erodem::field::Hint tet, const erodem::physics::Vec3& v);
 
   CfdFrozenOptions options_;
   std::unique_ptr<erodem::field::FrozenField> field_;
@@ -99,6 +117,8 @@ class FixCfdFrozen : public LAMMPS_NS::Fix {
   LAMMPS_NS::FixPropertyAtom* state_ = nullptr;       // output columns (array_atom); migrates
   std::string held_name_;                             // property/atom: kHeldColumns per atom
   LAMMPS_NS::FixPropertyAtom* held_ = nullptr;        // held force and torque; migrates
+  std::string eddy_name_;                             // property/atom: kEddyColumns per atom
+  LAMMPS_NS::FixPropertyAtom* eddy_ = nullptr;        // eddy state (dispersion only); migrates
   LAMMPS_NS::FixGravity* gravity_ = nullptr;          // for buoyancy
 
   // This step's sums over the local particles, reduced lazily by compute_vector.

@@ -56,9 +56,15 @@ public:
   // particles may call it a few particles ahead to hide memory latency; results are unchanged.
   virtual void prefetch(Hint /*hint*/) const {}
 
+  // Gradient of the interpolated k [m/s2] in the tetrahedron `hint` found by the last sample()
+  // (constant there: the interpolant is linear per tet); zero for kNoHint. Used by the
+  // well-mixed drift of turbulent dispersion (physics/dispersion.h).
+  virtual Vec3 k_gradient(Hint /*hint*/) const { return {0, 0, 0}; }
+
   virtual double density() const = 0;   // rho [kg/m3]
   virtual double viscosity() const = 0; // dynamic viscosity mu [Pa s]
   virtual bool has_vorticity() const = 0;
+  virtual bool has_turbulence() const { return false; } // k and epsilon present
   virtual Vec3 bounds_min() const = 0; // axis-aligned bounding box of the gas mesh [m]
   virtual Vec3 bounds_max() const = 0;
   virtual std::int64_t n_cells() const = 0;

@@ -263,6 +263,21 @@ Location TetField::sample(const Vec3& x, Hint& hint, GasSample& out) const {
   return Location::Inside;
 }
 
+// k = sum_j lambda_j k_j with lambda_1..3 = rows of inv (x - origin), lambda_0 = 1 - their sum:
+// grad k = sum_{j=1..3} (k_j - k_0) row_j.
+Vec3 TetField::k_gradient(Hint hint) const {
+  if (hint < 0 || hint >= n_tets()) return {0, 0, 0};
+  const Tet& tet = tets_[hint];
+  constexpr int kK = 6;  // k's slot in VertexValues
+  const double k0 = values_[static_cast<std::size_t>(tet.v[0])].v[kK];
+  Vec3 g{0, 0, 0};
+  for (int j = 1; j < 4; ++j) {
+    const double dk = values_[static_cast<std::size_t>(tet.v[j])].v[kK] - k0;
+    for (int c = 0; c < 3; ++c) g[c] += dk * tet.inv[3 * (j - 1) + c];
+  }
+  return g;
+}
+
 std::int64_t TetField::cell_of(Hint tet) const {
   if (tet < 0 || tet >= n_tets()) return -1;
   const auto it =

@@ -39,13 +39,14 @@ public:
   std::int64_t walk(const Vec3& x, std::int64_t start, std::array<double, 4>& weights) const;
   std::int64_t cell_of(Hint tet) const; // owning cell of a tet (a hint), -1 if invalid
   std::int64_t n_tets() const { return static_cast<std::int64_t>(tets_.size()); }
+  Vec3 k_gradient(Hint hint) const override;
   void prefetch(Hint hint) const override {
     if (hint < 0 || hint >= n_tets()) return;
     const char* t = reinterpret_cast<const char*>(&tets_[static_cast<std::size_t>(hint)]);
     __builtin_prefetch(t);
     __builtin_prefetch(t + 64);
   }
-  bool has_turbulence() const { return has_turbulence_; } // k and epsilon present
+  bool has_turbulence() const override { return has_turbulence_; } // k and epsilon present
   std::size_t memory_bytes() const; // heap held by the decomposition, values and bins
 
   // Barycentric tolerance: a point this close to a tet face (in barycentric units) is inside,

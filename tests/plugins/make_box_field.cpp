@@ -4,8 +4,14 @@
 // library's linear interpolation reproduces it exactly: tests of fix cfd/frozen can compare a
 // particle's motion with analytic or ODE solutions without interpolation error.
 //
+// With --k K (and --epsilon E) it also stores turbulence k [m2/s2] and epsilon [m2/s3], uniform, or
+// with --k-wave A P both multiplied by 1 + A sin(2 pi y / P) (k/epsilon stays uniform; a period P
+// equal to the box's y length makes it periodic there): the dispersion tests' fields.
+//
 // make_box_field OUT.h5 --box X0 Y0 Z0 X1 Y1 Z1 --cells NX NY NZ [--U UX UY UZ] [--shear G]
-//                [--rho RHO] [--nu NU] [--no-vorticity]        (SI: m, m/s, 1/s, kg/m3, m2/s)
+//                [--rho RHO] [--nu NU] [--no-vorticity] [--k K --epsilon E [--k-wave A P]]
+//                                                              (SI: m, m/s, 1/s, kg/m3, m2/s)
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -13,6 +19,7 @@
 #include <string>
 
 #include "field_data.h"
+#include "physics/constants.h"
 
 namespace {
 
@@ -30,6 +37,9 @@ struct Args {
   double rho = 1.2;     // air at 20 C [kg/m3]
   double nu = 1.5e-5;   // air at 20 C [m2/s]
   bool vorticity = true;
+  double k = -1;        // < 0: no k, epsilon in the file
+  double epsilon = 0;
+  double wave_amplitude = 0, wave_period = 1;
 };
 
 [[noreturn]] void usage(const char* why) {
@@ -75,12 +85,25 @@ Args parse(int argc, char** argv) {
     } else if (k == "--nu") {
       need(1);
       a.nu = number(argv[++i]);
+    } else if (k == "--k") {
+      need(1);
+      a.k = number(argv[++i]);
+    } else if (k == "--epsilon") {
+      need(1);
+      a.epsilon = number(argv[++i]);
+    } else if (k == "--k-wave") {
+      need(2);
+      a.wave_amplitude = number(argv[++i]);
+      a.wave_period = number(argv[++i]);
     } else if (k == "--no-vorticity") {
       a.vorticity = false;
     } else {
       usage(("unknown option " + k).c_str());
     }
   }
+  if (a.k >= 0 && !(a.epsilon > 0)) usage("--k needs --epsilon E > 0");
+  if (!(std::fabs(a.wave_amplitude) < 1) || !(a.wave_period > 0))
+    usage("--k-wave needs |A| < 1 and P > 0");
   for (int d = 0; d < 3; ++d)
     if (a.n[d] < 1 || !(a.hi[d] > a.lo[d])) usage("need cells >= 1 and X1 > X0 in every direction");
   return a;
@@ -175,6 +198,27 @@ int main(int argc, char** argv) {
     for (std::int64_t p = 0; p < m.n_points(); ++p) sample(&m.points[3 * p], u.point, w.point);
     d.fields.push_back(u);
     if (a.vorticity) d.fields.push_back(w);
+    if (a.k >= 0) {
+      FieldArray k{"k", 1, "m2/s2", "K (1 + A sin(2 pi y / P))", {}, {}};
+      FieldArray e{"epsilon", 1, "m2/s3", "E (1 + A sin(2 pi y / P))", {}, {}};
+      auto turb = [&](const double* x) {
+        const double f =
+            1.0 + a.wave_amplitude * std::sin(2.0 * erodem::physics::kPi * x[1] / a.wave_period);
+        return std::pair<double, double>{a.k * f, a.epsilon * f};
+      };
+      for (std::int64_t c = 0; c < m.n_cells(); ++c) {
+        const auto [kc, ec] = turb(&m.cell_centres[3 * c]);
+        k.cell.push_back(kc);
+        e.cell.push_back(ec);
+      }
+      for (std::int64_t p = 0; p < m.n_points(); ++p) {
+        const auto [kp, ep] = turb(&m.points[3 * p]);
+        k.point.push_back(kp);
+        e.point.push_back(ep);
+      }
+      d.fields.push_back(k);
+      d.fields.push_back(e);
+    }
     erodem::field::write_field_h5(a.out, d);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "make_box_field: %s\n", e.what());
