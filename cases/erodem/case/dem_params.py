@@ -22,6 +22,7 @@ def _prime_seed(v):
 
 SHAPES = ("sphere", "prolate", "oblate", "superquadric")   # particle_shape.py
 DRAG_LAWS = ("difelice", "holzer_sommerfeld")                # fix cfd/frozen `drag`
+DISPERSION = ("off", "drw", "crw")                           # fix cfd/frozen `dispersion`
 
 
 DEM_PARAMS = [
@@ -84,6 +85,12 @@ DEM_PARAMS = [
     ("dem.gas_every", "int", 50, "-", "1 <= n <= 1000", lambda v: 1 <= v <= 1000,
      "fix cfd/frozen `every`: gas forces re-evaluated every n steps and held in between "
      "(50 x 9.4e-8 s = one contact time, 4e4 times shorter than the sand's response time)"),
+    ("dem.dispersion", "choice", "off", "-", ", ".join(DISPERSION), lambda v: v in DISPERSION,
+     "fix cfd/frozen `dispersion`: turbulent dispersion by the gas fluctuations (k, epsilon of "
+     "field.h5): off, drw (eddy-interaction random walk), crw (Langevin with the well-mixed drift)"),
+    ("dem.dispersion_time", "float", 0.15, "-", "> 0", _pos,
+     "fix cfd/frozen `lagrangian_time`: C_L of T_L = C_L k/eps (0.15 Fluent's k-epsilon value; "
+     "0.1006 Gosman-Ioannides' eddy lifetime; 0.5 OpenFOAM's k/eps; docs/fix_cfd_frozen.md)"),
     ("dem.finnie", "float", 0.0, "1/Pa", ">= 0 (0: off)", _nonneg,
      "k_finnie of LIGGGHTS' built-in Finnie wear, recorded beside SIEM for comparison (0: off)"),
     ("dem.seed", "int", 15485863, "-", "prime > 10000", _prime_seed,

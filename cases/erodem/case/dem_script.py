@@ -303,6 +303,9 @@ def build(v, bend, bounds, resume_step=None):
     add(f"fix grav all gravity {_g(g_mag)} vector {' '.join(_g(x) for x in g_dir)}   # m/s^2, case gravity")
     if v["dem.gas"]:
         drag = "" if v["particles.drag"] == "difelice" else f" drag {v['particles.drag']}"
+        if v["dem.dispersion"] != "off":   # the random stream is keyed on dem.seed and the atom tag
+            drag += (f" dispersion {v['dem.dispersion']} lagrangian_time "
+                     f"{_g(v['dem.dispersion_time'])} seed {v['dem.seed']}")
         add(f"fix gas all cfd/frozen file ../field.h5 every {v['dem.gas_every']}{drag}   "
             "# drag, lift, Magnus, buoyancy, torque (eqs. 11-26), held between evaluations")
     add("fix integr all nve/sphere" if sphere else "fix integr all nve/superquadric")
