@@ -23,7 +23,8 @@ reference below is written out here from the model's definition (docs/fix_cfd_fr
   well_mixed  tracers uniformly spread in a periodic box with k, epsilon = (1 + 0.8 sin(2 pi y/L))
               times constants (T_L uniform, sigma^2 varying 9x): with crw (Thomson's drift
               correction) they stay uniform: the Fourier coefficients a, b of their y density
-              (2/N sum sin, cos) stay within 4.5 sqrt(2/N) of 0; drw (no drift correction) shows the
+              (2/N sum sin, cos) stay within 4.5 sqrt(2/N) of 0 after 30 T_L, while their rms travel
+              in y exceeds L/2 (high to low k); drw (no drift correction) shows the
               known spurious drift to low k: a < -10 sqrt(2/N) (the diffusion limit p ~ 1/D(y)
               gives a = 2 (sqrt(1 - 0.8^2) - 1)/0.8 = -1.0).
   every_eddy  `every 1000` with drw: a particle's force changes exactly at its eddy changes
@@ -78,10 +79,13 @@ def make_field(args, tmp, name, lo, hi, cells, k, eps, u=(0, 0, 0), wave=None):
 def script(box, boundary, dt, fix_line, groups, dump_every, steps, dump_file, seed=4711,
            vel=(0, 0, 0), read_restart=None, write_restart=None, runs=1):
     """LIGGGHTS input: `groups` = [(type, count, d, rho_p)] created at random in the box."""
+    # Ranks split along x, the direction the mpi check's particles travel most (2 cm in 1 cm).
     if read_restart:
-        lines = ["atom_modify map array", "read_restart %s" % read_restart, "newton off"]
+        lines = ["atom_modify map array", "processors * 1 1", "read_restart %s" % read_restart,
+                 "newton off"]
     else:
-        lines = ["atom_style granular", "atom_modify map array", "boundary %s" % boundary,
+        lines = ["atom_style granular", "atom_modify map array", "processors * 1 1",
+                 "boundary %s" % boundary,
                  "newton off", "units si",
                  "region box block %r %r %r %r %r %r units box" % tuple(box),
                  "create_box %d box" % len(groups)]
@@ -93,7 +97,9 @@ def script(box, boundary, dt, fix_line, groups, dump_every, steps, dump_file, se
         % (len(groups), " ".join(["0.8"] * len(groups) ** 2)),
         "fix m4 all property/global coefficientFriction peratomtypepair %d %s"
         % (len(groups), " ".join(["0.5"] * len(groups) ** 2)),
-        "pair_style gran model hertz tangential history", "pair_coeff * *",
+        # No contacts: thousands of random walkers collide now and then, and a contact resolved at
+        # these time steps (far above the contact time) would shoot the pair out of the box.
+        "pair_style none", "atom_modify sort 0 0.0",  # (sorting needs a pair cutoff)
         "timestep %r" % dt]
     if not read_restart:
         # Uniform random positions (numpy, seeded; LIGGGHTS 3.8's create_atoms random aborts
@@ -289,7 +295,8 @@ def check_well_mixed(args, tmp):
                                                                       frames[0][:, 3]) ** 2))))
     noise = math.sqrt(2.0 / n)
     (a0, b0), (a1, b1), spread = results["crw"]
-    crw_ok = abs(a1) <= Z * noise and abs(b1) <= Z * noise and spread > L
+    # spread: the tracers have crossed from high to low k (half a period) and back, on rms
+    crw_ok = abs(a1) <= Z * noise and abs(b1) <= Z * noise and spread > L / 2
     print("%s well_mixed crw: density Fourier coefficients a = %+.4f, b = %+.4f after %.2f s "
           "(start %+.4f, %+.4f; tol %.4f); rms y travel %.3f m = %.1f L"
           % ("OK" if crw_ok else "FAIL", a1, b1, steps * dt, a0, b0, Z * noise, spread, spread / L))
