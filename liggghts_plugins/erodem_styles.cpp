@@ -11,6 +11,7 @@
 #include "fix_wall_gran_facet_merge.h"
 #include "fix_nve_superquadric.h"
 #include "fix_particletemplate_superquadric.h"
+#include "fix_restart_walltime.h"
 #include "fix_wear_siem.h"
 
 namespace erodem::plugins {
@@ -29,6 +30,8 @@ const std::vector<StyleEntry>& plugin_styles() {
       fix_style<FixParticletemplateSuperquadric>(
           "particletemplate/superquadric", "superquadric particles for particledistribution/"
                                            "discrete and insert/* (docs/fix_particletemplate_superquadric.md)"),
+      fix_style<FixRestartWalltime>("restart/walltime", "a restart file whenever an interval of "
+                                                       "wall clock has passed (docs/fix_restart_walltime.md)"),
       compute_style<ComputeErotateSuperquadric>(
           "erotate/superquadric", "rotational kinetic energy of superquadrics "
                                   "(docs/compute_erotate_superquadric.md)"),

@@ -14,6 +14,7 @@
 #include "lammps.h"
 #include "mesh_module.h"
 #include "modify.h"
+#include "output.h"
 
 namespace erodem::plugins::private_access {
 namespace {
@@ -55,8 +56,23 @@ struct PairStyleTable {
   using type = std::map<std::pair<std::string, int>, PairStyleCreator> PairFactory::*;
   friend type get(PairStyleTable);
 };
+struct OutputRestartWriter {
+  using type = LAMMPS_NS::WriteRestart* LAMMPS_NS::Output::*;
+  friend type get(OutputRestartWriter);
+};
+struct OutputRestartPattern {
+  using type = char* LAMMPS_NS::Output::*;
+  friend type get(OutputRestartPattern);
+};
+struct OutputLastRestart {
+  using type = LAMMPS_NS::bigint LAMMPS_NS::Output::*;
+  friend type get(OutputLastRestart);
+};
 }  // namespace
 
+template struct Steal<OutputRestartWriter, &LAMMPS_NS::Output::restart>;
+template struct Steal<OutputRestartPattern, &LAMMPS_NS::Output::restart1>;
+template struct Steal<OutputLastRestart, &LAMMPS_NS::Output::last_restart>;
 template struct Steal<PairStyleTable, &PairFactory::styleTable>;
 template struct Steal<ModifyFixMap, &LAMMPS_NS::Modify::fix_map>;
 template struct Steal<ModifyComputeMap, &LAMMPS_NS::Modify::compute_map>;
@@ -82,6 +98,12 @@ std::map<std::string, LAMMPS_NS::MeshModule*>& mesh_modules(LAMMPS_NS::FixMeshSu
 std::vector<std::string>& mesh_module_order(LAMMPS_NS::FixMeshSurface& mesh) {
   return mesh.*get(MeshModuleOrder{});
 }
+
+LAMMPS_NS::WriteRestart* restart_writer(LAMMPS_NS::Output& output) {
+  return output.*get(OutputRestartWriter{});
+}
+const char* restart_pattern(LAMMPS_NS::Output& output) { return output.*get(OutputRestartPattern{}); }
+int64_t& last_restart_step(LAMMPS_NS::Output& output) { return output.*get(OutputLastRestart{}); }
 
 std::size_t erase_gran_pair_style(int64_t hash) {
   auto& table = LIGGGHTS::PairStyles::Factory::instance().*get(PairStyleTable{});

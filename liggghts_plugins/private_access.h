@@ -6,7 +6,9 @@
 // compiled-in lists (Force::pair_map is public); adding our styles means inserting into those maps
 // after LAMMPS is constructed. LAMMPS::help (private) is reused so `erodem -h` prints exactly what
 // `liggghts -h` prints. FixMeshSurface's module table (private) is where fix wear/siem inserts its
-// per-contact MeshModule (research/liggghts_hooks.md section 1.4 A). The granular pair-style
+// per-contact MeshModule (research/liggghts_hooks.md section 1.4 A). Output's restart writer
+// (private) is what fix restart/walltime writes its files with, so that they are the `restart`
+// command's files. The granular pair-style
 // factory's table (private) is where `pair_style gran ... surface superquadric` replaces the
 // library's non-working entries.
 #pragma once
@@ -25,6 +27,8 @@ class Fix;
 class Compute;
 class FixMeshSurface;
 class MeshModule;
+class Output;
+class WriteRestart;
 }  // namespace LAMMPS_NS
 
 namespace erodem::plugins::private_access {
@@ -49,5 +53,11 @@ std::vector<std::string>& mesh_module_order(LAMMPS_NS::FixMeshSurface& mesh);
 // whose constructor only stops with an error; erodem's own pair takes their place without the
 // factory's "Style collision" warning on every start.
 std::size_t erase_gran_pair_style(int64_t hash);
+
+// The `restart N FILE` command's writer and file pattern (null without a single-file `restart`),
+// and the step of Output's last restart file: fix restart/walltime writes its files with them.
+LAMMPS_NS::WriteRestart* restart_writer(LAMMPS_NS::Output& output);
+const char* restart_pattern(LAMMPS_NS::Output& output);
+int64_t& last_restart_step(LAMMPS_NS::Output& output);
 
 }  // namespace erodem::plugins::private_access

@@ -3,7 +3,7 @@
 set(ERODEM_PLUGIN_TEST_ENV "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}:${ERODEM_PYTHONPATH}")
 find_program(ERODEM_STOCK_LIGGGHTS liggghts PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 set(ERODEM_CLI_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/erodem_cli_checks.py)
-foreach(check stock mpi help help_style)
+foreach(check stock mpi help help_style restart_walltime)
   add_test(NAME plugins_erodem_${check}
            COMMAND ${ERODEM_PYTHON} ${ERODEM_CLI_CHECKS} ${check} --erodem $<TARGET_FILE:erodem>
                    --liggghts ${ERODEM_STOCK_LIGGGHTS} --mpirun ${MPIEXEC_EXECUTABLE})

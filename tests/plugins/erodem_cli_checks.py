@@ -11,6 +11,15 @@
           its keyword table, with the keywords of its doc page's table.
   help_style  `erodem -h-style NAME` prints exactly NAME's part of that section, exit 0; an
           unknown or missing NAME is one error line on stderr listing the plugin styles, exit 1.
+  restart_walltime  fix restart/walltime on 2 ranks, its interval so short that the file is due
+          whenever it looks (every 100 steps): it writes each due file 100 steps later, on a
+          reneighbouring step, with the `restart` command's name (200, 400, 600, 800; none on the
+          last step); the thermo table equals the run without the fix to 1e-12; a run read back
+          on 2 ranks from its file of step 600 goes on to the uninterrupted run's kinetic energy
+          within 1e-5 (measured 3.1e-6; from a file of the same step written between
+          reneighbourings, as a first version did, 3.4e-4 after 100 steps: the pair contact
+          history a restart file stores is copied from the neighbour lists only on reneighbouring
+          steps); its error lines.
 """
 import argparse
 import os
@@ -166,16 +175,107 @@ def check_help_style(args):
             print("OK: erodem %s: %s" % (" ".join(argv), proc.stderr.strip()))
 
 
+def spheres_input(**replace):
+    with open(INPUT) as f:
+        text = f.read()
+    for a, b in replace.items():
+        assert a.replace("_", " ") in text or a in text, a
+        text = text.replace(a.replace("_", " ") if a.replace("_", " ") in text else a, b)
+    return text
+
+
+def run_text(exe_cmd, workdir, name, text):
+    path = os.path.join(workdir, "in." + name)
+    with open(path, "w") as f:
+        f.write(text)
+    log = os.path.join(workdir, "log." + name)
+    proc = run(exe_cmd + ["-in", path, "-log", log, "-screen", "none"], workdir)
+    return proc, log
+
+
+def check_restart_walltime(args):
+    np2 = [args.mpirun, "-np", "2", args.erodem]
+    wall = ("restart 400 rst/b_*.restart\nfix wr all restart/walltime interval 1e-9 every 100\n"
+            "compute         rke all erotate/sphere")
+    with tempfile.TemporaryDirectory() as tmp:
+        os.mkdir(os.path.join(tmp, "rst"))
+        proc, log = run_text(np2, tmp, "plain", spheres_input(**{"run             1000":
+                                                                "run             1000"}))
+        if proc.returncode:
+            sys.exit("FAIL: plain run: %s%s" % (proc.stdout, proc.stderr))
+        plain = thermo_table(log)
+        text = spheres_input(**{"compute         rke all erotate/sphere": wall}).replace(
+            "thermo_style    custom step atoms ke c_rke", "thermo_style    custom step atoms ke c_rke f_wr")
+        proc, log = run_text(np2, tmp, "wall", text)
+        if proc.returncode:
+            sys.exit("FAIL: run with fix restart/walltime: %s%s" % (proc.stdout, proc.stderr))
+        rows = thermo_table(log)
+        files = sorted(int(re.search(r"b_(\d+)", f).group(1)) for f in os.listdir(os.path.join(tmp, "rst")))
+        # due at 100, written at 200; due at 300, written at 400 (where `restart 400` falls
+        # too: one file); ... due at 900, but 1000 is the last step: none
+        want = [200, 400, 600, 800]
+        if files != want:
+            sys.exit("FAIL: restart files at steps %s, expected %s" % (files, want))
+        worst = max(abs(x - y) / max(abs(y), 1e-300)
+                    for a, b in zip(rows, plain) for x, y in zip(a[:4], b))
+        if len(rows) != len(plain) or worst > 1e-12:
+            sys.exit("FAIL: the thermo table changed with fix restart/walltime by %.3e:\n%s\n%s"
+                     % (worst, plain, rows))
+        # f_wr: the files the fix wrote (at 400 and 800 before Output would)
+        if [r[4] for r in rows] != [0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4]:
+            sys.exit("FAIL: f_wr %s" % [r[4] for r in rows])
+        # read back from one of its files (step 600, not a `restart` step) on 2 ranks
+        head, tail = text.split("create_box      1 box")
+        body = tail.split("set             group all")[0]
+        settings = "\n".join(l for l in body.splitlines() if not l.startswith("create_atoms"))
+        resumed = ("atom_style granular\natom_modify map array\nread_restart rst/b_600.restart\n"
+                   "newton off\ncommunicate single vel yes\n" + settings +
+                   "\nfix integr all nve/sphere\ncompute rke all erotate/sphere\n"
+                   "thermo_style custom step atoms ke c_rke\n"
+                   "thermo_modify format float %22.15e norm no lost ignore\nthermo 100\n"
+                   "run 1000 upto\n")
+        proc, log = run_text(np2, tmp, "resumed", resumed)
+        if proc.returncode:
+            sys.exit("FAIL: read back from rst/b_600.restart: %s%s" % (proc.stdout, proc.stderr))
+        back = thermo_table(log)
+        if [r[0] for r in back] != [600.0 + 100 * i for i in range(5)] or back[-1][1] != plain[-1][1]:
+            sys.exit("FAIL: resumed thermo %s" % back)
+        for a, b in zip(back, plain[6:]):
+            if abs(a[2] - b[2]) > 1e-5 * abs(b[2]):
+                sys.exit("FAIL: resumed ke %s differs from %s at step %d" % (a[2], b[2], a[0]))
+        print("OK: files at %s; thermo unchanged; resumed from step 600 to ke %.9e (uninterrupted %.9e)"
+              % (files, back[-1][2], plain[-1][2]))
+        # error lines
+        for text, expected in (
+                (spheres_input(**{"run             1000": "fix wr all restart/walltime interval 60\nrun 10"}),
+                 "fix restart/walltime: needs a `restart N FILE` command with a '*' in FILE before the run"),
+                (spheres_input(**{"run             1000": "restart 400 rst/c_*.restart\n"
+                                  "fix wr all restart/walltime interval 60\n"
+                                  "fix pr all print 100 \"x\"\nrun 10"}),
+                 "fix restart/walltime: fix pr (print) acts at the end of the step and is defined "
+                 "after this fix; define fix wr after it"),
+                (spheres_input(**{"run             1000": "fix wr all restart/walltime interval 0\nrun 10"}),
+                 "fix restart/walltime: interval '0' invalid; must be a number > 0 [s]"),
+                (spheres_input(**{"run             1000": "fix wr all restart/walltime every 10\nrun 10"}),
+                 "fix restart/walltime: keyword 'interval' is required")):
+            proc, log = run_text([args.erodem], tmp, "bad", text)
+            with open(log, errors="replace") as f:
+                out = f.read() + proc.stdout + proc.stderr
+            if proc.returncode == 0 or expected not in out:
+                sys.exit("FAIL: expected the error %r, got (exit %d):\n%s" % (expected, proc.returncode, out[-1500:]))
+            print("OK: %s" % expected)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("check", choices=["stock", "mpi", "help", "help_style"])
+    p.add_argument("check", choices=["stock", "mpi", "help", "help_style", "restart_walltime"])
     p.add_argument("--erodem", required=True)
     p.add_argument("--liggghts", default="/usr/bin/liggghts")
     p.add_argument("--mpirun", default="mpirun")
     args = p.parse_args()
     args.erodem = os.path.abspath(args.erodem)
     {"stock": check_stock, "mpi": check_mpi, "help": check_help,
-     "help_style": check_help_style}[args.check](args)
+     "help_style": check_help_style, "restart_walltime": check_restart_walltime}[args.check](args)
 
 
 if __name__ == "__main__":
