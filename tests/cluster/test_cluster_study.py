@@ -14,9 +14,11 @@ What must hold:
   sorted, as text: host names, job ids and timings are in logs only), and the gas fields are the
   same arrays; every cfd and dem job was a 2-task allocation of one CPU per task (`scontrol`),
   other jobs one task; the two gas cases were solved once each and shared as locally;
-- a dem job cancelled mid-run (scancel) fails the workflow with the rule and the run named, its
-  restart files stay (they are not declared outputs), and the workflow run again resumes the run
-  from the latest of them to the end;
+- a dem job cancelled mid-run (scancel), after a restart file of the wall-clock interval
+  (dem.restart_wall_interval) and before the first one of the simulated-time interval, fails the
+  workflow with the rule and the run named, its restart files stay (they are not declared
+  outputs), and the workflow run again resumes the run from the latest of them - a wall-clock
+  one - to the end;
 - a job past its time limit is reported as TIMEOUT with the rule, the run and the limit named.
 """
 import glob
@@ -206,7 +208,7 @@ class CancelAndResume(unittest.TestCase):
         with open(os.path.join(_tmp, "resume_first.out"), "w") as log:
             p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
             job, deadline = None, time.time() + 1500
-            # the dem job running, with a restart file of its own written
+            # the dem job running, with a restart file of the wall-clock interval written
             while time.time() < deadline and p.poll() is None:
                 r = subprocess.run(["squeue", "-h", "-n", f"erodem.dem.run={self.RUN}",
                                     "-t", "RUNNING", "-o", "%i"], capture_output=True, text=True)
@@ -217,6 +219,13 @@ class CancelAndResume(unittest.TestCase):
             self.assertIsNotNone(job, "the dem job never ran")
             subprocess.run(["scancel", job], check=True)
             p.wait(timeout=600)
+        with open(os.path.join(dem, "in.dem")) as f:
+            script = f.read()
+        # the simulated-time interval in steps (0.05 s) and the gas-force period
+        every = int(re.search(r"^restart (\d+) ", script, re.M).group(1))
+        gas_every = int(re.search(r" every (\d+)\s", re.search(r"^fix gas .*$", script,
+                                                                 re.M).group(0)).group(1))
+        self.assertIn("fix wallrestart all restart/walltime interval 0.3 ", script)
         with open(log.name, encoding="utf-8", errors="replace") as f:
             first = f.read()
         self.assertNotEqual(p.returncode, 0, first[-3000:])
@@ -227,6 +236,9 @@ class CancelAndResume(unittest.TestCase):
         with open(os.path.join(dem, "run.json")) as f:
             total = json.load(f)["total_steps"]
         self.assertLess(max(steps), total, "the run had ended before the cancel")
+        # every file left is one of the wall clock's: off the simulated-time schedule, on a
+        # gas-force step (the cancel came before the first scheduled file, at 0.05 s)
+        self.assertTrue(all(n % every and n % gas_every == 0 for n in steps), (steps, every))
 
         rc, second = run_study(RESUME, out, "runs_done")
         self.assertEqual(rc, 0, second[-3000:])

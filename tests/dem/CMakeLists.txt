@@ -5,7 +5,8 @@
 #   bad_params: named errors for bad [particles]/[dem] values
 #   resume: a stopped dem stage resumes from its restart files
 #   coarse_graining_case: particles.coarse_graining in the script, a study sweep, a small U-bend of parcels
-# Timeout 600 s: test_resume took 150 s at load ~9 and 256 s at load ~13 on the shared 2 cores.
+# Timeout 600 s (test_resume 1200 s): test_resume took 150 s at load ~9 and 256 s at load ~13 on
+# the shared 2 cores, before its wall-clock and feed-end cases (one more dem run, two resumes).
 set(ERODEM_DEM_TESTS test_contact_calibration test_small_ubend test_bad_params test_resume
     test_coarse_graining_case)
 foreach(t IN LISTS ERODEM_DEM_TESTS)
@@ -14,3 +15,4 @@ foreach(t IN LISTS ERODEM_DEM_TESTS)
   set_tests_properties(dem_${t} PROPERTIES LABELS fast TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${ERODEM_PYTHONPATH}:${ERODEM_TEST_SUPPORT}:${CMAKE_CURRENT_SOURCE_DIR};ERODEM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
 endforeach()
+set_tests_properties(dem_test_resume PROPERTIES TIMEOUT 1200)

@@ -5,7 +5,10 @@ What must hold: a run stopped after a restart file (simulated by removing everyt
 after it, as a kill would leave it) and run again gives exactly the files of the uninterrupted
 run - wear CSV, impacts CSV, mass balance - because the restart steps fall on gas-force
 evaluation steps and reset_time puts the clock back to step x dt; a changed case starts over;
-reset_time sets the time of the current step and rejects what is not a time.
+restart files on the wall clock (dem.restart_wall_interval, fix restart/walltime) leave the run's
+results as they are and a run resumes from one of them; a run stopped after the feed's last
+batch resumes too (without feeding more); reset_time sets the time of the current step and
+rejects what is not a time.
 """
 import glob
 import json
@@ -139,6 +142,99 @@ class Resume(unittest.TestCase):
         # a fresh run: every result file again, from the start of the window
         self.assertEqual(len(glob.glob(os.path.join(self.case, "dem", "wear_*.csv"))),
                          len(glob.glob(os.path.join(self.straight, "wear_*.csv"))))
+
+    def dem_values(self, **values):
+        """Sets these [dem] values in case.toml (kept: test_4 continues test_3's run)."""
+        path = os.path.join(self.case, "case.toml")
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+        for key, value in values.items():
+            line = f"{key} = {value}"
+            if re.search(rf"^{key} = ", text, flags=re.M):
+                text = re.sub(rf"^{key} = .*$", line, text, count=1, flags=re.M)
+            else:
+                text = re.sub(r"^(restart_interval = .*)$", lambda m: m.group(1) + "\n" + line,
+                              text, count=1, flags=re.M)
+            self.assertIn(line, text)
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
+
+    def restart_steps(self):
+        return sorted(n for p in glob.glob(os.path.join(self.case, "dem", "restart", "*.restart"))
+                      for n in [step_of(p)] if n is not None)
+
+    def mass_balance(self, dem_dir):
+        with open(os.path.join(dem_dir, "mass_balance.json")) as f:
+            return json.load(f)
+
+    def test_3_wall_time_restarts(self):
+        # One more run of the case: restart files also every 0.3 s of wall clock (fix
+        # restart/walltime, on gas-force steps) and, for test_4, one simulated-time file after
+        # the feed's last batch (its INFO line: "... within E steps", up to one batch period
+        # before the run's end): restart_interval = that step's time.
+        with open(os.path.join(self.straight, "log.dem"), encoding="utf-8") as f:
+            end = int(re.search(r"particles \(mass \S+\) within (\d+) steps", f.read()).group(1))
+        with open(os.path.join(self.straight, "run.json")) as f:
+            total = json.load(f)["total_steps"]
+        with open(os.path.join(self.case, "logs", "dem.json")) as f:
+            dt = json.load(f)["dt_s"]
+        late = (end + total) // 2 // 50 * 50          # a gas-force step between the two
+        self.assertTrue(end <= late < total and 2 * late > total, (end, late, total))
+        type(self).late, type(self).end, type(self).total = late, end, total
+        self.dem_values(restart_interval=repr(late * dt), restart_wall_interval=0.3)
+        rc, out = du.case_tool("run", self.case, "--np", "2", "--until", "dem", cwd=self.tmp)
+        self.assertEqual(rc, 0, out[-3000:])
+        self.assertNotIn("resuming", out)    # another script: a fresh run
+        dem = os.path.join(self.case, "dem")
+        with open(os.path.join(dem, "in.dem")) as f:
+            script = f.read()
+        self.assertIn("fix wallrestart all restart/walltime interval 0.3 every 50", script)
+        self.assertIn(f"\nrestart {late} restart/dem_*.restart", script)
+        steps = self.restart_steps()
+        by_wall = [n for n in steps if n % late]
+        self.assertIn(late, steps)
+        self.assertGreaterEqual(len(by_wall), 2, steps)
+        self.assertTrue(all(n % 50 == 0 for n in by_wall), by_wall)   # dem.gas_every = 50
+        whole = type(self).whole = os.path.join(self.tmp, "with_wall_restarts")
+        shutil.copytree(dem, whole, ignore=shutil.ignore_patterns("restart"))
+        # the same result files as the run without them; the same feed, balanced
+        self.assertEqual(result_names(whole), result_names(self.straight))
+        self.assertEqual(self.mass_balance(whole)["inserted"],
+                         self.mass_balance(self.straight)["inserted"])
+        self.assertTrue(self.mass_balance(whole)["balanced"])
+        # stopped after the last wall-clock file: resumes from it, to the run's end
+        step = self.stop_after_restart(steps.index(by_wall[-1]))
+        rc, out = du.case_tool("run", self.case, "--np", "2", "--until", "dem", cwd=self.tmp)
+        self.assertEqual(rc, 0, out[-3000:])
+        self.assertIn(f"resuming the stopped run at step {step}", out)
+        self.assertEqual(self.mass_balance(dem), self.mass_balance(whole))
+        self.assertEqual(result_names(dem), result_names(whole))
+        # the first wear file after the resume: the same total as the uninterrupted run's
+        first = min((p for p in glob.glob(os.path.join(whole, "wear_*.csv"))
+                     if step_of(p) > step), key=step_of)
+        mine = os.path.join(dem, os.path.basename(first))
+        self.assertAlmostEqual(total_energy(mine) / total_energy(first), 1.0, delta=1e-5)
+
+    def test_4_resume_after_the_feed_ended(self):
+        # test_3's run, stopped after its file written past the feed's last batch
+        self.assertTrue(hasattr(type(self), "late"), "needs test_3's run")
+        late, end, total = self.late, self.end, self.total
+        self.assertLess(end, total - 100)       # the feed does end before the run
+        step = self.stop_after_restart(self.restart_steps().index(late))
+        rc, out = du.case_tool("run", self.case, "--np", "2", "--until", "dem", cwd=self.tmp)
+        self.assertEqual(rc, 0, out[-3000:])
+        self.assertIn(f"resuming the stopped run at step {step}", out)
+        self.assertIn(f"the feed had ended (last batch at step {end})", out)
+        with open(os.path.join(self.case, "dem", "in.resume.dem")) as f:
+            self.assertIn(f" start {total + 1} &", f.read())
+        resumed = self.mass_balance(os.path.join(self.case, "dem"))
+        # nothing fed after the file, the counts taken back from it: the run's balance
+        self.assertEqual(resumed, self.mass_balance(self.whole))
+        self.assertTrue(resumed["balanced"], resumed)
+
+
+def result_names(dem_dir):
+    return sorted(os.path.basename(p) for p in glob.glob(os.path.join(dem_dir, "*_*.csv")))
 
 
 class ResetTime(unittest.TestCase):

@@ -77,6 +77,9 @@ DEM_PARAMS = [
      "simulated time between particle dumps (dump custom id x y z vx vy vz radius) in the wear window, 0 for none"),
     ("dem.restart_interval", "float", 0.01, "s", "> 0", _pos,
      "simulated time between restart files (a stopped run resumes from the latest: docs/dem_stage.md)"),
+    ("dem.restart_wall_interval", "float", 1800.0, "s", ">= 0 (0: off)", _nonneg,
+     "wall clock between restart files besides those of restart_interval (a job stopped at its "
+     "time limit loses at most this much; fix restart/walltime; 0: off)"),
     ("dem.thermo_interval", "float", 0.001, "s", "> 0", _pos,
      "simulated time between progress lines"),
     ("dem.gas", "int", 1, "-", "0 or 1", lambda v: v in (0, 1),

@@ -186,10 +186,11 @@ def box_faces_stl(v, bounds):
 
 # --- the script ---------------------------------------------------------------------------
 
-def build(v, bend, bounds, resume_step=None):
+def build(v, bend, bounds, resume_step=None, feed_ended=False):
     """in.dem text. bend: geometry/bend.json dict; bounds: (lo, hi) of the STLs [m].
     resume_step: continue a stopped run from restart/dem_<step>.restart instead (same commands
-    after the box, the state from the file, the clock set back to step x dt by reset_time)."""
+    after the box, the state from the file, the clock set back to step x dt by reset_time).
+    feed_ended: that file was written after the feed's last batch (stage_dem.insertion_end)."""
     c = contact_settings(v)
     dt = c["dt"]
     d = v["particles.diameter"]
@@ -332,8 +333,14 @@ def build(v, bend, bounds, resume_step=None):
     add("fix pdd all particledistribution/discrete 49979687 1 pts 1.0")
     add(f"# velocity {v0:g} m/s along the inlet normal + uniform fluctuation in [-{fl:g}, {fl:g}] m/s per component"
         + ("" if sphere else "; orientation uniformly random"))
+    # After its last batch fix insert/stream keeps no next insertion step in the restart file;
+    # defined again, it batches anew from the step it is defined on (empty batches: a warning
+    # and a reneighbouring each), and the final write_restart's init stops the run with
+    # "'start' step can not be before current step" (measured). A resume from such a file
+    # gives a start after the run's end instead: no batch more, the counts (f_ins) from the file.
+    late_start = f" start {total_steps + 1}" if resume_step is not None and feed_ended else ""
     add(f"fix ins all insert/stream seed {v['dem.seed']} distributiontemplate pdd "
-        f"mass {_g(mass_total)} massrate {_g(v['particles.mass_flow'])} &")
+        f"mass {_g(mass_total)} massrate {_g(v['particles.mass_flow'])}{late_start} &")
     add("    overlapcheck yes all_in yes &")
     add(f"    vel uniform {' '.join(_g(v0 * x) for x in n_in)} {' '.join(_g(x) for x in fl_vec)}"
         + ("" if sphere else " orientation random") + " &")
@@ -370,6 +377,12 @@ def build(v, bend, bounds, resume_step=None):
         "siem_impacts siem_rate siem_mass_rate" + (" stress wear" if v["dem.finnie"] > 0 else "")
         + " wall")
     add(f"restart {restart_every} restart/dem_*.restart   # the stage resumes from the latest (docs/dem_stage.md)")
+    if v["dem.restart_wall_interval"] > 0:
+        # and whenever that much wall clock has passed since the last file: a job stopped at its
+        # time limit loses at most that; on gas-force steps, as the files above; defined after
+        # every fix that acts at the end of a step (docs/fix_restart_walltime.md)
+        add(f"fix wallrestart all restart/walltime interval {_g(v['dem.restart_wall_interval'])} "
+            f"every {v['dem.gas_every'] if v['dem.gas'] else 1}   # s of wall clock")
     add("")
     if v["dem.particle_dump_interval"] > 0:
         # particle snapshots (tracks, speed per sector) only in the wear window: the fill's

@@ -3,8 +3,9 @@
 Writes DIR/dem/in.dem (dem_script.build), runs `mpirun -np N erodem -in in.dem` in DIR/dem (one
 rank: plain `erodem`), shows the progress lines, and ends with the mass balance
 inserted = in flight + out through the outlet + lost, printed and written to dem/mass_balance.json.
-Restart files go to dem/restart/ every dem.restart_interval. A stage that stopped before its end
-(killed, out of time on a cluster) resumes from the latest of them when it runs again with the
+Restart files go to dem/restart/ every dem.restart_interval of simulated time and every
+dem.restart_wall_interval of wall clock (fix restart/walltime). A stage that stopped before its
+end (killed, out of time on a cluster) resumes from the latest of them when it runs again with the
 same script (dem/run.json keeps the fresh script's hash): in.resume.dem reads the restart file,
 defines the same fixes again (they take back their state: feed, outlet counts, wear totals,
 unwritten impacts) and sets the clock back with `reset_time step x dt`, since LIGGGHTS 3.8's
@@ -183,10 +184,11 @@ _INSERTION_END = re.compile(r"particles \(mass \S+\) within (\d+) steps")
 
 
 def insertion_end(dem_dir):
-    """The step by which fix insert/stream has fed its whole mass, from its INFO line in the
-    stopped run's logs (the smallest, should a resumed run count from its own start), or None.
-    LIGGGHTS 3.8 refuses to resume the fix from a restart file written after it: "'start' step
-    can not be before current step"."""
+    """The step of fix insert/stream's last batch, from its INFO line ("N particles ... within
+    E steps") in the stopped run's logs (the smallest, should a resumed run count from its own
+    start), or None. The feed does end before the run: its mass is massrate x the run's time, fed
+    in batches every insert_every steps, so the last batch falls up to one batch period (a few
+    % of a short test run, nothing of a long one) before the end."""
     ends = []
     for log in glob.glob(os.path.join(dem_dir, "log*.dem")):
         with open(log, encoding="utf-8", errors="replace") as f:
@@ -195,8 +197,9 @@ def insertion_end(dem_dir):
 
 
 def resume_point(dem_dir, script, total_steps):
-    """Step of the latest restart file of an unfinished run of this very script from which it
-    can go on (before the feed's end: insertion_end), or None."""
+    """Step of the latest restart file of an unfinished run of this very script, or None.
+    Files written after the feed's end count too (the resume script then keeps the feed off:
+    dem_script.build's feed_ended)."""
     try:
         with open(os.path.join(dem_dir, RUN_RECORD), encoding="utf-8") as f:
             record = json.load(f)
@@ -206,8 +209,6 @@ def resume_point(dem_dir, script, total_steps):
         return None
     steps = [step_of(p) for p in glob.glob(os.path.join(dem_dir, RESTART_DIR, "dem_*.restart"))]
     steps = [n for n in steps if n is not None and 0 < n < total_steps]
-    end = insertion_end(dem_dir)
-    steps = [n for n in steps if end is None or n < end]
     return max(steps) if steps else None
 
 
@@ -277,8 +278,13 @@ def run(case_dir, v, options, printer):
                             if r[0] <= resume * c["dt"] + 1e-12]
             os.replace(os.path.join(dem_dir, "log.dem"),
                        os.path.join(dem_dir, f"log.before_{resume}.dem"))
+        end = insertion_end(dem_dir)
+        feed_ended = end is not None and resume >= end
+        if feed_ended:
+            printer(f"  the feed had ended (last batch at step {end}): the resumed run inserts "
+                    "nothing more")
         with open(os.path.join(dem_dir, RESUME), "w", encoding="utf-8") as f:
-            f.write(dem_script.build(v, bend, bounds, resume_step=resume))
+            f.write(dem_script.build(v, bend, bounds, resume_step=resume, feed_ended=feed_ended))
         inp, log = RESUME, "log.dem"
     np_ = int(options.get("np", 1))
     cmd = ([exe] if np_ == 1 else ["mpirun", "-np", str(np_), exe]) + \
