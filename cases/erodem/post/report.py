@@ -461,9 +461,10 @@ def main(argv=None):
     p = argparse.ArgumentParser(
         prog="erodem-report",
         description="Report of a study (STUDY/study.json, schema erodem.study): the "
-                    "paper's findings (1-3; 4 with a shapes check) and erodem's (R) decided "
-                    "from the numbers, zone peaks, convergence, run time and figures with their "
-                    "CSVs. Writes STUDY/report/report.md (docs/report.md).")
+                    "paper's findings (1-3; 4 with a shapes check; 5 with coarse-graining "
+                    "sweeps) and erodem's (R) decided from the numbers, zone peaks, convergence, "
+                    "run time and figures with their CSVs. Writes STUDY/report/report.md "
+                    "(docs/report.md).")
     p.add_argument("study", metavar="STUDY_DIR", help="study directory holding study.json")
     p.add_argument("--out", help="output directory (default STUDY/report)")
     p.add_argument("--bin-deg", type=float, default=binning.DEFAULT_BIN_DEG,
