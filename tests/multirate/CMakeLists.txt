@@ -6,5 +6,5 @@ foreach(check single missed mpi restart errors)
            COMMAND ${ERODEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_multirate.py ${check}
                    --erodem $<TARGET_FILE:erodem> --mpirun ${MPIEXEC_EXECUTABLE})
   set_tests_properties(multirate_${check} PROPERTIES LABELS fast TIMEOUT 300
-                       ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/tests/plugins:${ERODEM_PYTHONPATH}")
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/tests/plugins/wear_siem:${PROJECT_SOURCE_DIR}/tests/plugins:${ERODEM_PYTHONPATH}")
 endforeach()

@@ -42,7 +42,7 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 WEAR_TESTS = os.path.join(HERE, "..", "plugins", "wear_siem")
-sys.path.insert(0, WEAR_TESTS)
+# tests/plugins/wear_siem is on PYTHONPATH (tests/multirate/CMakeLists.txt)
 import reference_contact as ref  # noqa: E402
 from liggghts_log import MPI_ENV  # noqa: E402
 
