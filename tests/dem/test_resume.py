@@ -168,7 +168,7 @@ class Resume(unittest.TestCase):
             return json.load(f)
 
     def test_3_wall_time_restarts(self):
-        # One more run of the case: restart files also every 2 s of wall clock (fix
+        # One more run of the case: restart files also on a wall-clock interval (fix
         # restart/walltime, on gas-force steps) and, for test_4, one simulated-time file after
         # the feed's last batch (its INFO line: "... within E steps", up to one batch period
         # before the run's end): restart_interval = that step's time.
@@ -181,14 +181,20 @@ class Resume(unittest.TestCase):
         late = (end + total) // 2 // 50 * 50          # a gas-force step between the two
         self.assertTrue(end <= late < total and 2 * late > total, (end, late, total))
         type(self).late, type(self).end, type(self).total = late, end, total
-        self.dem_values(restart_interval=repr(late * dt), restart_wall_interval=2.0)
+        # The wall interval from the uninterrupted run's own loop time (LIGGGHTS' "Loop time of
+        # T"), so that about eight files fall within the run on a fast or a loaded machine alike
+        with open(os.path.join(self.straight, "log.dem"), encoding="utf-8") as f:
+            loop = sum(float(t) for t in re.findall(r"Loop time of (\S+)", f.read()))
+        wall_interval = round(max(loop / 8.0, 0.01), 3)
+        self.dem_values(restart_interval=repr(late * dt), restart_wall_interval=wall_interval)
         rc, out = du.case_tool("run", self.case, "--np", "2", "--until", "dem", cwd=self.tmp)
         self.assertEqual(rc, 0, out[-3000:])
         self.assertNotIn("resuming", out)    # another script: a fresh run
         dem = os.path.join(self.case, "dem")
         with open(os.path.join(dem, "in.dem")) as f:
             script = f.read()
-        self.assertIn("fix wallrestart all restart/walltime interval 2.0 every 50", script)
+        self.assertIn(f"fix wallrestart all restart/walltime interval {float(wall_interval)!r} every 50",
+                      script)
         self.assertIn(f"\nrestart {late} restart/dem_*.restart", script)
         steps = self.restart_steps()
         by_wall = [n for n in steps if n % late]

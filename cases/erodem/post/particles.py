@@ -69,11 +69,10 @@ def read_dump(path, columns=NEEDED):
     return snaps
 
 
-def sector_speed(bend, files, bin_deg=binning.DEFAULT_BIN_DEG):
-    """(edges_deg, mean_speed, std_speed, count) over all snapshots of the files."""
-    edges = binning.bin_edges(0.0, bend.angle_deg, bin_deg, "sector width (deg)")
+def bend_sector_speeds(bend, files, edges):
+    """Per snapshot of the files, (sector index, speed) of the particles in the bend's sectors
+    `edges` (deg; the last edge belongs to the last sector)."""
     nb = len(edges) - 1
-    s1, s2, cnt = np.zeros(nb), np.zeros(nb), np.zeros(nb)
     for path in files:
         for _, d in read_dump(path):
             if len(d) == 0:
@@ -83,9 +82,18 @@ def sector_speed(bend, files, bin_deg=binning.DEFAULT_BIN_DEG):
             i = np.searchsorted(edges, theta, side="right") - 1
             i[theta == edges[-1]] = nb - 1
             ok = (part == BEND) & (i >= 0) & (i < nb)
-            s1 += np.bincount(i[ok], weights=speed[ok], minlength=nb)
-            s2 += np.bincount(i[ok], weights=speed[ok] ** 2, minlength=nb)
-            cnt += np.bincount(i[ok], minlength=nb)
+            yield i[ok], speed[ok]
+
+
+def sector_speed(bend, files, bin_deg=binning.DEFAULT_BIN_DEG):
+    """(edges_deg, mean_speed, std_speed, count) over all snapshots of the files."""
+    edges = binning.bin_edges(0.0, bend.angle_deg, bin_deg, "sector width (deg)")
+    nb = len(edges) - 1
+    s1, s2, cnt = np.zeros(nb), np.zeros(nb), np.zeros(nb)
+    for i, speed in bend_sector_speeds(bend, files, edges):
+        s1 += np.bincount(i, weights=speed, minlength=nb)
+        s2 += np.bincount(i, weights=speed ** 2, minlength=nb)
+        cnt += np.bincount(i, minlength=nb)
     with np.errstate(invalid="ignore", divide="ignore"):
         mean = np.where(cnt > 0, s1 / cnt, np.nan)
         var = np.where(cnt > 1, (s2 - cnt * mean ** 2) / (cnt - 1), np.nan)

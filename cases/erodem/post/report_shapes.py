@@ -36,10 +36,10 @@ import re
 
 import numpy as np
 
-from erodem_gas.bend import BEND, OUTLET
+from erodem_gas.bend import OUTLET
 
 from . import binning
-from .particles import read_dump
+from .particles import bend_sector_speeds
 from .post import write_csv
 from .report_figures import PARTICLE_GLOB, SCALE_NOTE, Figure, extrados_figure, map_figure
 from .report_findings import (NOT_DECIDED, NOT_SUPPORTED, PARTLY, SUPPORTED, Verdict, compare,
@@ -187,18 +187,10 @@ def speed_extremes(bend, files, bin_deg=binning.DEFAULT_BIN_DEG):
     nb = len(edges) - 1
     vmax, vmin = np.full(nb, -np.inf), np.full(nb, np.inf)
     cnt = np.zeros(nb, dtype=int)
-    for path in files:
-        for _, d in read_dump(path):
-            if len(d) == 0:
-                continue
-            part, theta, _, _ = bend.locate(d[:, :3])
-            speed = np.linalg.norm(d[:, 3:], axis=1)
-            i = np.searchsorted(edges, theta, side="right") - 1
-            i[theta == edges[-1]] = nb - 1
-            ok = (part == BEND) & (i >= 0) & (i < nb)
-            np.maximum.at(vmax, i[ok], speed[ok])
-            np.minimum.at(vmin, i[ok], speed[ok])
-            cnt += np.bincount(i[ok], minlength=nb)
+    for i, speed in bend_sector_speeds(bend, files, edges):
+        np.maximum.at(vmax, i, speed)
+        np.minimum.at(vmin, i, speed)
+        cnt += np.bincount(i, minlength=nb)
     vmax[cnt == 0], vmin[cnt == 0] = np.nan, np.nan
     mid = 0.5 * (edges[:-1] + edges[1:])
     if not np.any(cnt):
