@@ -215,11 +215,15 @@ class Resume(unittest.TestCase):
         self.assertIn(f"resuming the stopped run at step {step}", out)
         self.assertEqual(self.mass_balance(dem), self.mass_balance(whole))
         self.assertEqual(result_names(dem), result_names(whole))
-        # the first wear file after the resume: the same total as the uninterrupted run's
+        # the first wear file after the resume: the same total as the uninterrupted run's, to
+        # round-off grown over the steps in between. Wider than test_1's 1e-5: every wall-clock
+        # file forces a neighbour rebuild on a step the clock chooses, which reorders force sums,
+        # so the two runs differ at round-off from the resume on (1.7e-5 measured on an idle
+        # machine). test_1 checks the resume itself at 1e-5; the mass balance above is exact.
         first = min((p for p in glob.glob(os.path.join(whole, "wear_*.csv"))
                      if step_of(p) > step), key=step_of)
         mine = os.path.join(dem, os.path.basename(first))
-        self.assertAlmostEqual(total_energy(mine) / total_energy(first), 1.0, delta=1e-5)
+        self.assertAlmostEqual(total_energy(mine) / total_energy(first), 1.0, delta=2e-4)
 
     def test_4_resume_after_the_feed_ended(self):
         # test_3's run, stopped after its file written past the feed's last batch
