@@ -429,7 +429,9 @@ def check_restart(args):
 
 
 def last_error(proc):
-    lines = [l for l in (proc.stdout + proc.stderr).splitlines() if "ERROR" in l]
+    # LIGGGHTS' own lines ("ERROR: ...", "ERROR on proc N: ..."), not Open MPI's
+    # "ORTE_ERROR_LOG" that a singleton's MPI_Abort sometimes appends
+    lines = [l for l in (proc.stdout + proc.stderr).splitlines() if l.startswith("ERROR")]
     return lines[-1] if lines else "(no ERROR line)"
 
 
