@@ -38,9 +38,11 @@
 #include "physics/dispersion.h"
 #include "physics/drag.h"
 #include "physics/lift.h"
+#include "physics/near_wall.h"
 #include "physics/torque.h"
 #include "superquadric/drag_shape.h"
 #include "update.h"
+#include "wall_profile.h"
 
 namespace erodem::plugins {
 
@@ -118,15 +120,27 @@ const KeywordTable<CfdFrozenOptions>& FixCfdFrozen::keywords() {
           {{"lagrangian_time", {positive("C")}, "-", "0.15",
             "C_L of the Lagrangian time T_L = C_L k/eps (DRW eddy lifetime 2 T_L)"},
            [](O& o, const Values& v) { o.lagrangian_time = v[0].number; }},
-          {{"crossing", {choice({"yes", "no"})}, "-", "yes",
-            "eddy crossing time L_e/|u_rel| limits the eddy-interaction time"},
-           [](O& o, const Values& v) { o.crossing = v[0].word == "yes"; }},
+          {{"crossing", {choice({"yes", "no", "csanady"})}, "-", "yes",
+            "eddy crossing time L_e/|u_rel| limits the eddy-interaction time; csanady (crw): "
+            "Csanady's time scales along and across the slip"},
+           [](O& o, const Values& v) {
+             o.crossing = v[0].word == "yes";
+             o.csanady = v[0].word == "csanady";
+           }},
           {{"fluctuation", {choice({"components", "random_direction"})}, "-", "components",
             "DRW draw: 2k/3 per component, or OpenFOAM's sqrt(2k/3) N(0,1) along a random direction"},
            [](O& o, const Values& v) { o.random_direction = v[0].word == "random_direction"; }},
           {{"seed", {integer_at_least("S", 1)}, "-", "1",
             "seed of the per-particle random stream (with the atom tag and the eddy counter)"},
            [](O& o, const Values& v) { o.seed = v[0].integer; }},
+          {{"near_wall", {choice({"off", "damping"})}, "-", "off",
+            "damping (drw): wall-normal fluctuation variance 2k/3 times the channel-DNS profile "
+            "<v'v'>+(y+)/<v'v'>+(30) in y+ < 30 of the wall cells"},
+           [](O& o, const Values& v) { o.near_wall_damping = v[0].word == "damping"; }},
+          {{"wall_profile", {choice({"linear", "spalding"})}, "-", "linear",
+            "mean gas velocity below the wall-cell centres: the linear interpolant, or Spalding's "
+            "law of the wall with u_tau = C_mu^(1/4) k^(1/2)"},
+           [](O& o, const Values& v) { o.wall_profile = v[0].word == "spalding"; }},
       });
   return table;
 }
@@ -179,6 +193,28 @@ FixCfdFrozen::FixCfdFrozen(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
     error->all(FLERR, (std::string(kStyle) + ": dispersion needs k and epsilon, which " +
                        options_.file + " does not contain; export them or use dispersion off")
                           .c_str());
+  const bool drw = options_.dispersion == CfdFrozenOptions::Dispersion::Drw;
+  const bool crw = options_.dispersion == CfdFrozenOptions::Dispersion::Crw;
+  if (options_.csanady && !crw)
+    error->all(FLERR, (std::string(kStyle) + ": crossing csanady needs dispersion crw (its "
+                       "time scales differ along and across the slip; a drw eddy holds all three "
+                       "components together)")
+                          .c_str());
+  if (options_.near_wall_damping && !drw)
+    error->all(FLERR, (std::string(kStyle) + ": near_wall damping needs dispersion drw (crw: "
+                       "its well-mixed drift for an anisotropic variance is not implemented)")
+                          .c_str());
+  if ((options_.near_wall_damping || options_.wall_profile) && !field_->has_walls())
+    error->all(FLERR, (std::string(kStyle) + ": " +
+                       (options_.wall_profile ? "wall_profile spalding" : "near_wall damping") +
+                       " needs a wall patch (a patch whose name contains 'wall') in " +
+                       options_.file)
+                          .c_str());
+  if (options_.wall_profile && !field_->has_turbulence())
+    error->all(FLERR, (std::string(kStyle) + ": wall_profile spalding needs k (u_tau = C_mu^(1/4) "
+                       "k^(1/2)), which " + options_.file + " does not contain")
+                          .c_str());
+  nu_wall_ = field_->viscosity() / field_->density();
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, (std::string(kStyle) +
                        ": needs per-particle radius and mass (atom_style sphere or granular)")
@@ -282,7 +318,8 @@ void FixCfdFrozen::log_settings() const {
     char b[200];
     std::snprintf(b, sizeof b, "%s (T_L = %.4g k/eps, crossing %s%s, seed %lld)",
                   options_.dispersion == CfdFrozenOptions::Dispersion::Drw ? "drw" : "crw",
-                  options_.lagrangian_time, options_.crossing ? "yes" : "no",
+                  options_.lagrangian_time,
+                  options_.csanady ? "csanady" : options_.crossing ? "yes" : "no",
                   options_.dispersion == CfdFrozenOptions::Dispersion::Drw
                       ? (options_.random_direction ? ", fluctuation random_direction"
                                                    : ", fluctuation components")
@@ -298,7 +335,8 @@ void FixCfdFrozen::log_settings() const {
       (superquadric_ ? " (superquadrics: every force on the volume-equivalent diameter, drag "
                        "with the sphericities at the current orientation)"
                      : "") +
-      ", dispersion " + disp + ", every " +
+      ", dispersion " + disp + (options_.near_wall_damping ? ", near_wall damping" : "") +
+      (options_.wall_profile ? ", wall_profile spalding" : "") + ", every " +
       std::to_string(options_.every) +
       (options_.every > 1 ? " (forces re-evaluated every " + std::to_string(options_.every) +
                                 " steps, held in between)"
@@ -329,7 +367,14 @@ void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s, double* held) {
   const Vec3 xi{x[i][0], x[i][1], x[i][2]};
   auto h = static_cast<erodem::field::Hint>(hint[i]);
   erodem::field::GasSample gas;
-  const bool outside = field_->sample(xi, h, gas) == erodem::field::Location::Outside;
+  erodem::field::WallPoint wall;
+  bool in_wall_cell = false;
+  const bool outside =
+      (options_.wall_profile
+           ? erodem::field::sample_wall_profile(*field_, xi, h, nu_wall_, gas, &wall, &in_wall_cell)
+           : field_->sample(xi, h, gas)) == erodem::field::Location::Outside;
+  if (!outside && options_.near_wall_damping && !options_.wall_profile)
+    in_wall_cell = field_->wall_point(h, xi, wall);
   hint[i] = static_cast<double>(h);
 
   // Coarse-graining ratio alpha (docs/model.md eqs. 31-34): LIGGGHTS' per-type factor, 1 unless a
@@ -337,7 +382,10 @@ void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s, double* held) {
   const double alpha = force->cg(atom->type[i]);
   const Vec3 vi{v[i][0], v[i][1], v[i][2]};
   // Turbulent dispersion: every force sees the gas velocity plus the particle's fluctuation.
-  const Vec3 slip = (eddy_ && !outside ? gas.U + fluctuation(i, gas, h, vi) : gas.U) - vi;
+  const Vec3 slip =
+      (eddy_ && !outside ? gas.U + fluctuation(i, gas, h, vi, in_wall_cell ? &wall : nullptr)
+                         : gas.U) -
+      vi;
   const erodem::superquadric::DragShape* shape =
       superquadric_ ? &drag_shapes_->get({atom->shape[i][0], atom->shape[i][1], atom->shape[i][2],
                                           atom->blockiness[i][0], atom->blockiness[i][1]})
@@ -398,7 +446,7 @@ void FixCfdFrozen::evaluate(int i, const Vec3& g, double* s, double* held) {
 // step, plus the well-mixed drift. The slip relative to the eddy (crossing time) is taken with the
 // fluctuation the particle has seen so far, as OpenFOAM's stochasticDispersionRAS does.
 Vec3 FixCfdFrozen::fluctuation(int i, const erodem::field::GasSample& gas, erodem::field::Hint tet,
-                               const Vec3& v) {
+                               const Vec3& v, const erodem::field::WallPoint* wall) {
   namespace ph = erodem::physics;
   using ph::operator+;
   using ph::operator-;
@@ -426,6 +474,10 @@ Vec3 FixCfdFrozen::fluctuation(int i, const erodem::field::GasSample& gas, erode
       u = ph::eddy_fluctuation(
           ph::counter_normals(seed, tag, static_cast<std::uint64_t>(e[kEddyDraws])), sigma2,
           options_.random_direction);
+      if (options_.near_wall_damping && wall) {  // the wall-normal component's rms damped
+        const double y_plus = wall->y * ph::friction_velocity_from_k(wall->k_centre) / nu_wall_;
+        u = ph::damp_normal_component(u, wall->normal, ph::wall_normal_damping(y_plus));
+      }
       e[kEddyClock] = t_int;
     }
   } else {
@@ -441,7 +493,15 @@ Vec3 FixCfdFrozen::fluctuation(int i, const erodem::field::GasSample& gas, erode
       const double T = 0.5 * t_int;  // the OU integral time: T_L, or half the crossing time
       const Vec3 grad = (2.0 / 3.0) * field_->k_gradient(tet);  // grad sigma^2
       const Vec3 drift = ph::well_mixed_drift(u, sigma2, grad);
-      for (int c = 0; c < 3; ++c) u[c] = ph::ou_step(u[c], sigma2, T, dt, n[c]) + drift[c] * dt;
+      if (options_.csanady && slip > 0.0) {  // T_L along and across the slip (Csanady 1963)
+        const auto t = ph::csanady_time_scales(ph::lagrangian_time(options_.lagrangian_time, k, eps),
+                                               sigma2, slip, ph::csanady_beta(options_.lagrangian_time));
+        u = ph::ou_step_axisymmetric(u, sigma2, t[0], t[1], (1.0 / slip) * rel, dt,
+                                     {n[0], n[1], n[2]}) +
+            dt * drift;
+      } else {
+        for (int c = 0; c < 3; ++c) u[c] = ph::ou_step(u[c], sigma2, T, dt, n[c]) + drift[c] * dt;
+      }
     }
     e[kEddyClock] = step;
   }

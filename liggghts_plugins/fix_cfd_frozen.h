@@ -4,7 +4,8 @@
 //       [lift saffman_mei|off] [magnus oesterle_dinh|off] [buoyancy yes|no]
 //       [torque rubinow_keller|off] [rho R] [mu M] [every N]
 //       [dispersion off|drw|crw] [lagrangian_time C] [crossing yes|no]
-//       [fluctuation components|random_direction] [seed S]
+//       [fluctuation components|random_direction] [seed S] [crossing yes|no|csanady]
+//       [near_wall off|damping] [wall_profile linear|spalding]
 //
 // Every step (post_force) each particle of the group gets drag, Saffman-Mei lift, Magnus lift,
 // buoyancy and the fluid torque of the paper (docs/model.md eqs. 11-26), from the gas state
@@ -12,6 +13,9 @@
 // steps that are multiples of N and held (per particle, migrating with it) in between.
 // `dispersion drw|crw` adds a turbulent fluctuation u' (from k, epsilon; physics/dispersion.h) to
 // the gas velocity every force sees, with per-particle eddy state in a property/atom.
+// `near_wall damping` damps the wall-normal fluctuation in y+ < 30 (channel DNS profile);
+// `wall_profile spalding` replaces the linear interpolant in the wall cells by the law of the
+// wall (physics/near_wall.h, field/wall_profile.h).
 // Superquadric particles (atom_style superquadric) take drag holzer_sommerfeld with their
 // sphericities at their current orientation and the volume-equivalent diameter for every force.
 // This class only adapts: keywords, particle loop, per-particle state,
@@ -56,6 +60,9 @@ struct CfdFrozenOptions {
   enum class Dispersion { Off, Drw, Crw } dispersion;
   double lagrangian_time;        // C_L of T_L = C_L k/eps (physics/dispersion.h)
   bool crossing;                 // eddy crossing time limits the eddy-interaction time
+  bool csanady;                  // CRW: Csanady's time scales along and across the slip
+  bool near_wall_damping;        // wall-normal fluctuation damped in y+ < 30 (DRW)
+  bool wall_profile;             // Spalding's law of the wall in the wall cells
   bool random_direction;         // DRW draw: OpenFOAM's |u'| along a random direction
   long long seed;                // key of the per-particle counter-based random stream
 };
@@ -100,13 +107,16 @@ class FixCfdFrozen : public LAMMPS_NS::Fix {
   void evaluate(int i, const erodem::physics::Vec3& g, double* out, double* held);
   // The gas fluctuation particle i sees now (updates its eddy row), from the gas sample at its
   // centre, the tet it is in and its velocity. Zero without dispersion or turbulence.
+  // `wall`: the particle's wall point if it is in a wall cell (for near_wall damping), else null.
   erodem::physics::Vec3 fluctuation(int i, const erodem::field::GasSample& gas,
-                                    erodem::field::Hint tet, const erodem::physics::Vec3& v);
+                                    erodem::field::Hint tet, const erodem::physics::Vec3& v,
+                                    const erodem::field::WallPoint* wall);
 
   CfdFrozenOptions options_;
   std::unique_ptr<erodem::field::FrozenField> field_;
   double rho_ = 0;  // gas density used [kg/m3]
   double mu_ = 0;   // gas viscosity used [Pa s]
+  double nu_wall_ = 0;  // the file's kinematic viscosity [m2/s]: y+ of the solve's wall functions
   bool superquadric_ = false;  // atom_style superquadric: shapes, not spheres of diameter 2 r
   // Drag descriptors of each distinct superquadric shape met on this rank, built once.
   std::unique_ptr<erodem::superquadric::DragShapeTable> drag_shapes_;

@@ -4,7 +4,8 @@
 add_library(erodem_field STATIC
   field_h5.cpp
   mesh_geometry.cpp
-  tet_field.cpp)
+  tet_field.cpp
+  wall_profile.cpp)
 target_include_directories(erodem_field PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Vec3 in the public headers is erodem's one 3-vector type, physics/vec3.h.
 target_link_libraries(erodem_field PUBLIC erodem_physics)

@@ -34,6 +34,17 @@ struct GasSample {
 
 enum class Location { Inside, Outside };
 
+// Where a point of a wall cell (a cell with a face on a wall patch) is relative to the wall:
+// distance y to the wall [m] (linear in each tet between the vertices' distances to the cell's
+// wall faces: exact for a planar wall), the unit wall normal into the gas (the cell's), the cell
+// centre's distance y_centre [m] and the cell-centre k [m2/s2] (what the wall functions use).
+struct WallPoint {
+  double y = 0;
+  Vec3 normal{0, 0, 0};
+  double y_centre = 0;
+  double k_centre = 0;
+};
+
 // Opaque per-caller location hint (e.g. one per particle): the tetrahedron found last time.
 // kNoHint starts a global search. Store it as a plain integer (LIGGGHTS per-atom property).
 using Hint = std::int64_t;
@@ -60,6 +71,13 @@ public:
   // (constant there: the interpolant is linear per tet); zero for kNoHint. Used by the
   // well-mixed drift of turbulent dispersion (physics/dispersion.h).
   virtual Vec3 k_gradient(Hint /*hint*/) const { return {0, 0, 0}; }
+
+  // Near-wall state at x in the tet `hint` found by the last sample(): false unless that tet
+  // belongs to a wall cell. Wall patches: those whose name contains "wall" (any case).
+  virtual bool wall_point(Hint /*hint*/, const Vec3& /*x*/, WallPoint& /*out*/) const {
+    return false;
+  }
+  virtual bool has_walls() const { return false; } // at least one wall patch face
 
   virtual double density() const = 0;   // rho [kg/m3]
   virtual double viscosity() const = 0; // dynamic viscosity mu [Pa s]

@@ -6,7 +6,9 @@
 #include "tet_field.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "physics/vec3.h"
@@ -37,6 +39,7 @@ TetField::TetField(const FieldData& d, const std::string& origin)
   if (np + nc >= std::int64_t{1} << 31)
     throw FieldError(origin + ": mesh too large for 32-bit tet vertex ids");
   build_tets(m);
+  n_points_ = np;
 
   // Value table: mesh points first, then cell centres.
   values_.assign(static_cast<std::size_t>(np + nc), VertexValues{});
@@ -62,6 +65,7 @@ TetField::TetField(const FieldData& d, const std::string& origin)
   fill(eps, 7);
   has_vorticity_ = vort != nullptr;
   has_turbulence_ = k && eps;
+  build_walls(m);
 
   std::ostringstream s;
   s << origin << " (case " << (d.source_case.empty() ? "?" : d.source_case) << ", time " << d.time
@@ -278,6 +282,94 @@ Vec3 TetField::k_gradient(Hint hint) const {
   return g;
 }
 
+// Wall cells: the owners of faces on a patch named *wall* (foam2h5's cases: `walls`). Each wall
+// face is taken as a plane (centroid, unit normal from its fan area vector); a vertex's distance
+// is the smallest over the cell's wall faces of its height above their planes (0 on the wall).
+void TetField::build_walls(const FieldMesh& m) {
+  std::vector<char> wall_patch(m.patch_names.size(), 0);
+  for (std::size_t p = 0; p < m.patch_names.size(); ++p) {
+    std::string lower = m.patch_names[p];
+    for (auto& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    wall_patch[p] = lower.find("wall") != std::string::npos;
+  }
+  struct Plane {
+    Vec3 centroid, normal;  // normal: unit, into the gas (the owner cell)
+  };
+  std::vector<std::vector<Plane>> planes;  // per wall cell
+  std::vector<std::int32_t> cell_wall(static_cast<std::size_t>(m.n_cells()), -1);
+  std::vector<char> on_wall(static_cast<std::size_t>(m.n_points()), 0);
+  for (std::int64_t f = 0; f < m.n_faces(); ++f) {
+    const std::int32_t patch = m.face_patch[f];
+    if (patch < 0 || !wall_patch[static_cast<std::size_t>(patch)]) continue;
+    const std::int64_t b = m.face_offsets[f], e = m.face_offsets[f + 1];
+    Vec3 centroid{0, 0, 0}, area{0, 0, 0};
+    const Vec3 p0 = mesh_point(m, m.face_points[b]);
+    for (std::int64_t i = b; i < e; ++i) {
+      centroid = physics::operator+(centroid, mesh_point(m, m.face_points[i]));
+      on_wall[static_cast<std::size_t>(m.face_points[i])] = 1;
+      if (i > b && i + 1 < e)
+        area = physics::operator+(area, cross(mesh_point(m, m.face_points[i]) - p0,
+                                              mesh_point(m, m.face_points[i + 1]) - p0));
+    }
+    const double a = norm(area);
+    if (!(a > 0)) continue;
+    const std::int64_t c = m.owner[f];
+    if (cell_wall[c] < 0) {
+      cell_wall[c] = static_cast<std::int32_t>(planes.size());
+      planes.emplace_back();
+      wall_cells_.push_back({{0, 0, 0}, 0.0, c});
+    }
+    // The face normal points out of the owner, i.e. into the wall: the gas side is -normal.
+    planes[cell_wall[c]].push_back(
+        {physics::operator*(1.0 / static_cast<double>(e - b), centroid),
+         physics::operator*(-1.0 / a, area)});
+    WallCell& wc = wall_cells_[cell_wall[c]];
+    wc.normal = physics::operator+(wc.normal, physics::operator*(-0.5, area));
+  }
+  if (wall_cells_.empty()) return;
+  auto distance = [&](const std::vector<Plane>& ps, const Vec3& x) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const Plane& p : ps) d = std::min(d, std::max(0.0, dot(x - p.centroid, p.normal)));
+    return d;
+  };
+  tet_wall_.assign(tets_.size(), -1);
+  const std::int64_t np = m.n_points();
+  for (std::size_t w = 0; w < wall_cells_.size(); ++w) {
+    WallCell& wc = wall_cells_[w];
+    wc.normal = physics::operator*(1.0 / norm(wc.normal), wc.normal);
+    const std::int64_t c = wc.cell;
+    const Vec3 centre{m.cell_centres[3 * c], m.cell_centres[3 * c + 1], m.cell_centres[3 * c + 2]};
+    wc.y_centre = distance(planes[w], centre);
+    for (std::int32_t t = cell_tets_[c]; t < cell_tets_[c + 1]; ++t) {
+      WallTet wt{};
+      wt.wall_cell = static_cast<std::int32_t>(w);
+      for (int j = 0; j < 4; ++j) {
+        const std::int64_t v = tets_[t].v[j];
+        wt.d[j] = v >= np ? wc.y_centre
+                          : (on_wall[static_cast<std::size_t>(v)] ? 0.0
+                                                                  : distance(planes[w], mesh_point(m, v)));
+      }
+      tet_wall_[t] = static_cast<std::int32_t>(wall_tets_.size());
+      wall_tets_.push_back(wt);
+    }
+  }
+}
+
+bool TetField::wall_point(Hint hint, const Vec3& x, WallPoint& out) const {
+  if (hint < 0 || hint >= static_cast<Hint>(tet_wall_.size())) return false;
+  const std::int32_t i = tet_wall_[static_cast<std::size_t>(hint)];
+  if (i < 0) return false;
+  const WallTet& wt = wall_tets_[static_cast<std::size_t>(i)];
+  const WallCell& wc = wall_cells_[static_cast<std::size_t>(wt.wall_cell)];
+  std::array<double, 4> l;
+  barycentric(tets_[static_cast<std::size_t>(hint)], x, l);
+  out.y = std::max(0.0, l[0] * wt.d[0] + l[1] * wt.d[1] + l[2] * wt.d[2] + l[3] * wt.d[3]);
+  out.normal = wc.normal;
+  out.y_centre = wc.y_centre;
+  out.k_centre = values_[static_cast<std::size_t>(n_points_ + wc.cell)].v[6];
+  return true;
+}
+
 std::int64_t TetField::cell_of(Hint tet) const {
   if (tet < 0 || tet >= n_tets()) return -1;
   const auto it =
@@ -288,7 +380,9 @@ std::int64_t TetField::cell_of(Hint tet) const {
 std::size_t TetField::memory_bytes() const {
   return tets_.capacity() * sizeof(Tet) + cell_tets_.capacity() * sizeof(std::int32_t) +
          cell_boxes_.capacity() * sizeof(double) + values_.capacity() * sizeof(VertexValues) +
-         (bins_.offsets.capacity() + bins_.cells.capacity()) * sizeof(std::int64_t);
+         (bins_.offsets.capacity() + bins_.cells.capacity()) * sizeof(std::int64_t) +
+         tet_wall_.capacity() * sizeof(std::int32_t) + wall_tets_.capacity() * sizeof(WallTet) +
+         wall_cells_.capacity() * sizeof(WallCell);
 }
 
 std::unique_ptr<FrozenField> FrozenField::load(const std::string& path) {

@@ -40,6 +40,9 @@ public:
   std::int64_t cell_of(Hint tet) const; // owning cell of a tet (a hint), -1 if invalid
   std::int64_t n_tets() const { return static_cast<std::int64_t>(tets_.size()); }
   Vec3 k_gradient(Hint hint) const override;
+  bool wall_point(Hint hint, const Vec3& x, WallPoint& out) const override;
+  bool has_walls() const override { return !wall_cells_.empty(); }
+  std::int64_t n_wall_cells() const { return static_cast<std::int64_t>(wall_cells_.size()); }
   void prefetch(Hint hint) const override {
     if (hint < 0 || hint >= n_tets()) return;
     const char* t = reinterpret_cast<const char*>(&tets_[static_cast<std::size_t>(hint)]);
@@ -66,6 +69,7 @@ private:
   };
 
   void build_tets(const FieldMesh& m);
+  void build_walls(const FieldMesh& m);
   void barycentric(const Tet& t, const Vec3& x, std::array<double, 4>& l) const;
 
   std::vector<Tet> tets_;
@@ -76,6 +80,21 @@ private:
     double v[kValuesPerVertex];
   };
   std::vector<VertexValues> values_;
+  // Wall cells (docs/field_h5_schema.md "Near-wall"): per tet of a wall cell its vertices' wall
+  // distances; empty without wall patches.
+  struct WallCell {
+    Vec3 normal;        // unit, into the gas
+    double y_centre;    // cell centre's distance to the cell's wall faces [m]
+    std::int64_t cell;
+  };
+  struct WallTet {
+    double d[4];        // wall distance of the tet's vertices [m]
+    std::int32_t wall_cell;
+  };
+  std::vector<std::int32_t> tet_wall_;  // per tet: index into wall_tets_, or -1
+  std::vector<WallTet> wall_tets_;
+  std::vector<WallCell> wall_cells_;
+  std::int64_t n_points_ = 0;
   CellBins bins_;
   Vec3 bounds_min_{}, bounds_max_{};
   double rho_ = 0, nu_ = 0;

@@ -62,12 +62,46 @@ inline double eddy_interaction_time(double c_l, double k, double epsilon, double
   return crossing ? std::fmin(life, eddy_crossing_time(k, epsilon, slip)) : life;
 }
 
+// Crossing trajectories after Csanady (J. Atmos. Sci. 20 (1963) 201): a particle drifting at v_d
+// through the turbulence sees the fluid velocity decorrelate faster, and more so across the drift
+// than along it (continuity makes the transverse Eulerian correlation fall twice as fast):
+// T_par = T_L / sqrt(1 + (beta v_d/u')^2), T_perp = T_L / sqrt(1 + 4 (beta v_d/u')^2), so that a
+// long-time diffusivity sigma^2 T is lowered by those factors. beta = u' T_L / L_E; with this
+// model's eddy size L_E = L_e (eddy_length) it is C_L sqrt(2/3) / C_mu^(3/4) (0.745 at C_L = 0.15),
+// which makes the perpendicular form tend to the eddy-crossing time's diffusivity sigma^2 L_e /
+// (2 v_d) at large drift (eddy_crossing_time).
+inline double csanady_beta(double c_l) {
+  return c_l * std::sqrt(2.0 / 3.0) / std::pow(kCmu, 0.75);
+}
+
+// {T_par, T_perp} [s] for drift `slip` [m/s] with fluctuation rms u' = sqrt(sigma2).
+inline std::array<double, 2> csanady_time_scales(double t_l, double sigma2, double slip,
+                                                 double beta) {
+  const double r = sigma2 > 0.0 ? beta * slip / std::sqrt(sigma2) : 0.0;
+  return {t_l / std::sqrt(1.0 + r * r), t_l / std::sqrt(1.0 + 4.0 * r * r)};
+}
+
 // Exact Ornstein-Uhlenbeck step of one component over dt with time scale T and stationary
 // variance sigma2, xi ~ N(0,1) (Gillespie, Phys. Rev. E 54 (1996) 2084):
 // u(t+dt) = u e^{-dt/T} + sqrt(sigma2 (1 - e^{-2 dt/T})) xi.
 inline double ou_step(double u, double sigma2, double T, double dt, double xi) {
   const double decay = std::exp(-dt / T);
   return u * decay + std::sqrt(sigma2 * (1.0 - decay * decay)) * xi;
+}
+
+// Exact Ornstein-Uhlenbeck step of a vector fluctuation with stationary variance sigma2 per
+// component and time scale T_par along the unit vector e, T_perp across it (Csanady's crossing
+// trajectories, csanady_time_scales); xi three N(0,1). The stationary state stays isotropic.
+inline Vec3 ou_step_axisymmetric(const Vec3& u, double sigma2, double t_par, double t_perp,
+                                 const Vec3& e, double dt, const Vec3& xi) {
+  const double u_par = u[0] * e[0] + u[1] * e[1] + u[2] * e[2];
+  const double xi_par = xi[0] * e[0] + xi[1] * e[1] + xi[2] * e[2];
+  const double a = std::exp(-dt / t_perp), b = std::sqrt(sigma2 * (1.0 - a * a));
+  const double par = ou_step(u_par, sigma2, t_par, dt, xi_par);
+  Vec3 out;
+  for (int c = 0; c < 3; ++c)
+    out[c] = (u[c] - u_par * e[c]) * a + b * (xi[c] - xi_par * e[c]) + par * e[c];
+  return out;
 }
 
 // Well-mixed drift of the Langevin model for isotropic Gaussian turbulence of variance

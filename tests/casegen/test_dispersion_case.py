@@ -47,6 +47,19 @@ class DispersionKeys(unittest.TestCase):
         self.assertIn(" dispersion crw lagrangian_time 0.3 seed 15485863", line)
         self.assertIn(" dispersion drw lagrangian_time 0.15 ", gas_line({"dem": {"dispersion": "drw"}}))
 
+    def test_near_wall_keys_passed_through(self):
+        line = gas_line({"dem": {"dispersion": "drw", "near_wall": "damping",
+                                 "wall_profile": "spalding"}})
+        self.assertIn(" seed 15485863 near_wall damping wall_profile spalding", line)
+        line = gas_line({"dem": {"wall_profile": "spalding"}})   # without dispersion too
+        self.assertIn(" wall_profile spalding", line)
+        self.assertNotIn("near_wall", gas_line({"dem": {"dispersion": "drw"}}))
+        self.assertNotIn("wall_profile", gas_line({"dem": {"dispersion": "drw"}}))
+        for key, bad in (("near_wall", "damped"), ("wall_profile", "log")):
+            with self.assertRaises(CaseError) as e:
+                params.validate({"dem": {key: bad}}, "test")
+            self.assertIn("dem." + key, str(e.exception))
+
     def test_bad_values_named(self):
         with self.assertRaises(CaseError) as e:
             params.validate({"dem": {"dispersion": "rw"}}, "test")

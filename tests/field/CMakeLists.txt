@@ -13,7 +13,8 @@ add_executable(erodem_field_tests
   test_field_h5.cpp
   test_tet_field.cpp
   test_foam2h5_cli.cpp
-  test_vorticity.cpp)
+  test_vorticity.cpp
+  test_wall_profile.cpp)
 target_include_directories(erodem_field_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(erodem_field_tests PRIVATE erodem_foam2h5 erodem_field ${HDF5_LIBRARIES}
   GTest::gtest_main Threads::Threads)

@@ -5,7 +5,9 @@
 //     1 %; A_inlet is summed from the inlet patch faces. The same flow of the interpolated field
 //     (what particles see) is printed and held to 3 %: the linear interpolant runs from the wall's
 //     no-slip 0 to the wall cell's centre value across a log layer, which it cannot follow
-//     (about -1.5 % of the flow; OpenFOAM's cellPoint does the same);
+//     (about -1.5 % of the flow; OpenFOAM's cellPoint does the same); with the wall-function
+//     profile of the wall cells (coupling/field/wall_profile.h, fix cfd/frozen `wall_profile
+//     spalding`) the interpolated flow is held to 0.5 % of the inlet flow;
 //  2. friction: the pressure gradient in the developed part of the inlet leg is within 15 % of
 //     the Blasius smooth-pipe correlation f = 0.316 Re^-1/4 (Blasius 1913; valid 4e3 < Re < 1e5),
 //     dp/dx = -f / D * U^2 / 2 for the kinematic pressure that simpleFoam solves;
@@ -27,6 +29,7 @@
 #include "require.h"
 #include "solved_run.h"
 #include "tet_field.h"
+#include "wall_profile.h"
 
 namespace erodem::field {
 namespace {
@@ -57,9 +60,10 @@ double case_value(const std::string& run, const std::string& section, const std:
 // rule in polar coordinates. Points between the faceted mesh wall and the circle are Outside and
 // contribute the no-slip 0, so the integral covers exactly the mesh's cross-section.
 // With `cell_values`, the value of the cell that holds the point is used instead of the
-// interpolant (piecewise constant: the flow of the exported solution itself).
+// interpolant (piecewise constant: the flow of the exported solution itself); with `nu_wall` > 0
+// the wall cells take Spalding's profile (sample_wall_profile) instead of the linear interpolant.
 double disc_flow(const TetField& f, const FieldArray& u_cells, bool cell_values, const Vec3& centre,
-                 const Vec3& n, double radius) {
+                 const Vec3& n, double radius, double nu_wall = 0) {
   Vec3 e2{0, 0, 1};  // the bend-plane normal of the default frame is in every section's plane
   const Vec3 e1 = cross(e2, n);
   constexpr int kRings = 160, kSpokes = 256;
@@ -72,7 +76,9 @@ double disc_flow(const TetField& f, const FieldArray& u_cells, bool cell_values,
       const double phi = (j + 0.5) * dphi;
       const Vec3 x = centre + (r * std::cos(phi)) * e1 + (r * std::sin(phi)) * e2;
       GasSample s;
-      if (f.sample(x, hint, s) != Location::Inside) continue;
+      if ((nu_wall > 0 ? sample_wall_profile(f, x, hint, nu_wall, s) : f.sample(x, hint, s)) !=
+          Location::Inside)
+        continue;
       if (cell_values) {
         const std::int64_t c = f.cell_of(hint);
         s.U = {u_cells.cell[3 * c], u_cells.cell[3 * c + 1], u_cells.cell[3 * c + 2]};
@@ -143,11 +149,14 @@ TEST_F(SolvedUBend, VolumeFlowThroughFiveSectionsEqualsInletFlow) {
   for (const auto& [c, n] : sections) {
     const double q_cells = disc_flow(field, *u_cells, true, c, n, 0.5 * d_);
     const double q_interp = disc_flow(field, *u_cells, false, c, n, 0.5 * d_);
+    const double q_wall = disc_flow(field, *u_cells, false, c, n, 0.5 * d_, data.nu);
     std::cout << "[ figures  ] section (" << c[0] << ", " << c[1] << ", " << c[2]
               << "): flow / inlet flow = " << q_cells / q_in << " (cell values), "
-              << q_interp / q_in << " (interpolated); inlet " << q_in << " m3/s\n";
+              << q_interp / q_in << " (interpolated), " << q_wall / q_in
+              << " (interpolated, Spalding wall profile); inlet " << q_in << " m3/s\n";
     EXPECT_NEAR(q_cells / q_in, 1.0, 0.01);
     EXPECT_NEAR(q_interp / q_in, 1.0, 0.03);
+    EXPECT_NEAR(q_wall / q_in, 1.0, 0.005);
   }
 }
 

@@ -112,7 +112,8 @@ endforeach()
 # fix cfd/frozen dispersion drw|crw: statistics of the seen and felt fluctuation, Taylor dispersion,
 # the well-mixed condition, eddy changes under `every`, MPI, restart, bad input.
 set(ERODEM_CFD_FROZEN_DISPERSION_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/cfd_frozen_dispersion_checks.py)
-foreach(check homogeneous_drw homogeneous_crw well_mixed every_eddy mpi restart errors)
+foreach(check homogeneous_drw homogeneous_crw well_mixed every_eddy mpi restart errors
+              csanady near_wall)
   add_test(NAME plugins_cfd_frozen_dispersion_${check}
            COMMAND ${ERODEM_PYTHON} ${ERODEM_CFD_FROZEN_DISPERSION_CHECKS} ${check}
                    --erodem $<TARGET_FILE:erodem> --make-field $<TARGET_FILE:make_box_field>

@@ -63,7 +63,7 @@ def run(cmd, cwd, check=True):
     return proc
 
 
-def make_field(args, tmp, name, lo, hi, cells, k, eps, u=(0, 0, 0), wave=None):
+def make_field(args, tmp, name, lo, hi, cells, k, eps, u=(0, 0, 0), wave=None, walls=None):
     path = os.path.join(tmp, name)
     cmd = [args.make_field, path, "--box"] + [repr(b) for b in lo + hi] + ["--cells"] + \
           [str(c) for c in cells] + ["--U"] + [repr(x) for x in u] + \
@@ -72,12 +72,14 @@ def make_field(args, tmp, name, lo, hi, cells, k, eps, u=(0, 0, 0), wave=None):
         cmd += ["--k", repr(k), "--epsilon", repr(eps)]
     if wave:
         cmd += ["--k-wave", repr(wave[0]), repr(wave[1])]
+    if walls:
+        cmd += ["--walls", walls]
     run(cmd, tmp)
     return path
 
 
 def script(box, boundary, dt, fix_line, groups, dump_every, steps, dump_file, seed=4711,
-           vel=(0, 0, 0), read_restart=None, write_restart=None, runs=1):
+           vel=(0, 0, 0), read_restart=None, write_restart=None, runs=1, gravity=None):
     """LIGGGHTS input: `groups` = [(type, count, d, rho_p)] created at random in the box."""
     # Ranks split along x, the direction the mpi check's particles travel most (2 cm in 1 cm).
     if read_restart:
@@ -112,6 +114,8 @@ def script(box, boundary, dt, fix_line, groups, dump_every, steps, dump_file, se
             lines += ["group g%d type %d" % (typ, typ),
                       "set group g%d density %r diameter %r" % (typ, rho_p, d)]
         lines.append("velocity all set %r %r %r units box" % tuple(vel))
+    if gravity:
+        lines.append("fix grav all gravity %r vector 0 0 -1" % gravity)
     lines += [fix_line, "fix integr all nve/sphere",
               "dump d all custom %d %s id type xu yu zu vx vy vz f_cfd_frozen_eddy_cfd[1] "
               "f_cfd_frozen_eddy_cfd[2] f_cfd_frozen_eddy_cfd[3] f_cfd_frozen_eddy_cfd[4] "
@@ -309,6 +313,141 @@ def check_well_mixed(args, tmp):
         sys.exit("FAIL well_mixed")
 
 
+def csanady_time_scales(t_l, sigma2, v, c_l):
+    """Csanady (1963): T_L / sqrt(1 + (beta v/u')^2) along the drift, with 4 (beta v/u')^2 across
+    it; beta = u' T_L / L_e with the model's eddy size L_e = C_mu^(3/4) k^(3/2)/eps (written out
+    here: beta = C_L sqrt(2/3) / 0.09^(3/4))."""
+    beta = c_l * math.sqrt(2.0 / 3.0) / 0.09 ** 0.75
+    r = beta * v / math.sqrt(sigma2)
+    return t_l / math.sqrt(1 + r * r), t_l / math.sqrt(1 + 4 * r * r), beta
+
+
+def check_csanady(args, tmp):
+    """Settling tracers (tau_p = 0.031 T_L) drifting at v_d = g tau_p = 2 u' through uniform
+    turbulence, crw with crossing csanady: the long-time diffusivities along (z) and across (x, y)
+    the drift are Csanady's D0 / sqrt(1 + (beta v_d/u')^2) and D0 / sqrt(1 + 4 (beta v_d/u')^2),
+    D0 = sigma^2 T_L. The model keys the time scales on the particle's instantaneous slip
+    |u_f + u' - v|, whose mean square is v_d^2 plus the variance of u' - v, sigma^2 tau/(T + tau)
+    per direction (first-order filter of an exponentially correlated u'): the reference takes that
+    slip (1.5 % above v_d here; the plain v_d reference is printed beside it)."""
+    k, t_l, c_l = 0.015, 0.01, 0.15
+    eps = c_l * k / t_l
+    sigma2 = 2 * k / 3
+    L = 0.1
+    field = make_field(args, tmp, "uniform_cs.h5", (-0.01,) * 3, (L + 0.01,) * 3, (3, 3, 3), k, eps)
+    d, rho_p = 10e-6, 1000.0
+    tau = stokes_tau(d, rho_p)
+    v_d = 2 * math.sqrt(sigma2)
+    g = v_d / tau
+    n, dt = 2000, 1e-4
+    dump_every, warm_dumps, window_dumps, n_windows = 500, 1, 6, 4
+    steps = dump_every * (warm_dumps + window_dumps * n_windows)
+    window = window_dumps * dump_every * dt
+    fix = ("fix cfd all cfd/frozen file %s buoyancy no lift off magnus off torque off "
+           "dispersion crw crossing csanady lagrangian_time %r seed 2718" % (field, c_l))
+    dump_file = os.path.join(tmp, "dump.cs")
+    run_erodem(args, tmp, script((0, L, 0, L, 0, L), "p p p", dt, fix, [(1, n, d, rho_p)],
+                                 dump_every, steps, dump_file, vel=(0, 0, -v_d), gravity=g),
+               "csanady")
+    frames = read_dump(dump_file)
+    marks = [dump_every * (warm_dumps + window_dumps * j) for j in range(n_windows + 1)]
+    # reference slip: v_d plus the fluctuation of u' - v (fixed point, two directions across)
+    v = v_d
+    for _ in range(20):
+        t_par, t_perp, beta = csanady_time_scales(t_l, sigma2, v, c_l)
+        v = math.sqrt(v_d ** 2 + sigma2 * (tau / (t_par + tau) + 2 * tau / (t_perp + tau)))
+    t_par0, t_perp0, _ = csanady_time_scales(t_l, sigma2, v_d, c_l)
+    drift = float(np.mean([(frames[b][:, 4] - frames[a][:, 4]) / ((b - a) * dt)
+                           for a, b in zip(marks[:-1], marks[1:])]))
+    ok = abs(drift / -v_d - 1) < 0.02
+    print("%s csanady: mean drift %.5f m/s, v_d = g tau_p = %.5f m/s (Stokes); slip of the "
+          "reference %.5f m/s; beta = %.4f, beta v_d/u' = %.3f"
+          % ("OK" if ok else "FAIL", drift, -v_d, v, beta, beta * v_d / math.sqrt(sigma2)))
+    for name, cols, t_dir, t_dir0 in (("along the drift (z)", [4], t_par, t_par0),
+                                      ("across the drift (x, y)", [2, 3], t_perp, t_perp0)):
+        dx = []
+        for a, b in zip(marks[:-1], marks[1:]):
+            for c in cols:
+                disp = frames[b][:, c] - frames[a][:, c]
+                dx.append(disp - disp.mean())
+        dx = np.concatenate(dx)
+        ref, d_dir = expected_msd("crw", sigma2, t_dir, tau, window)
+        got = float(np.mean(dx * dx))
+        tol = Z * math.sqrt(2.0 / dx.size)
+        good = abs(got / ref - 1) <= tol
+        ok &= good
+        print("%s csanady %s: MSD %.5e m2 over %.2f s, reference %.5e (%+.4f; tol %.4f): "
+              "D = %.4e m2/s = D0 x %.4f (Csanady with v_d alone: x %.4f; D0 = sigma^2 T_L = "
+              "%.3e)" % ("OK" if good else "FAIL", name, got, window, ref, got / ref - 1, tol,
+                         d_dir, t_dir / t_l, t_dir0 / t_l, sigma2 * t_l))
+    if not ok:
+        sys.exit("FAIL csanady")
+
+
+# Moser, Kim & Mansour (1999) channel DNS, Re_tau = 590: <v'v'>/u_tau^2 at y+ = j * 2.2937109
+# (their chan590.reystress profile resampled at uniform y+, sempy's stats/Moser_Channel_ReTau590.csv).
+MKM590_VV = [0.0, 1.9871522e-3, 1.7663639e-2, 5.3347496e-2, 1.0682298e-1, 1.7327607e-1,
+             2.4763871e-1, 3.2540098e-1, 4.0305104e-1, 4.7799823e-1, 5.4866193e-1, 6.1410899e-1,
+             6.7386674e-1, 7.2784982e-1, 7.7627345e-1]
+
+
+def damped_fraction(y_plus):
+    """The chosen profile: <v'v'>+(y+) / <v'v'>+(30) below y+ = 30 (linear between DNS points)."""
+    table = np.interp(np.asarray(y_plus), 2.2937109 * np.arange(len(MKM590_VV)), MKM590_VV)
+    at30 = np.interp(30.0, 2.2937109 * np.arange(len(MKM590_VV)), MKM590_VV)
+    return np.where(np.asarray(y_plus) < 30.0, table / at30, 1.0)
+
+
+def check_near_wall(args, tmp):
+    """Fixed particles (rho 1e12: they do not move) at 1.5 < y+ < 29 in a channel between walls at
+    y = 0 and 20 mm (10 mm wall cells), still gas, uniform k: with drw and near_wall damping the
+    wall-normal fluctuation they see has variance (2k/3) f(y+), f the DNS profile above, y+ =
+    y u_tau/nu with u_tau = C_mu^(1/4) k^(1/2); the tangential ones keep 2k/3."""
+    k, t_l, c_l = 0.015, 0.01, 0.15
+    eps = c_l * k / t_l
+    sigma2 = 2 * k / 3
+    u_tau = 0.09 ** 0.25 * math.sqrt(k)
+    y30 = 30 * NU_F / u_tau                  # 6.7 mm
+    field = make_field(args, tmp, "channel.h5", (0, 0, 0), (0.04, 0.02, 0.04), (2, 2, 2), k, eps,
+                       walls="y")
+    fix = ("fix cfd all cfd/frozen file %s buoyancy no lift off magnus off torque off "
+           "dispersion drw crossing no near_wall damping seed 31337" % field)
+    dump_file = os.path.join(tmp, "dump.nw")
+    n, dump_every, n_dumps = 1000, 211, 60   # dumps more than one eddy (200 steps) apart
+    box = (0, 0.04, 0.0, y30 / 0.98 * 0.99, 0, 0.04)
+    run_erodem(args, tmp, script(box, "p p p", 1e-4, fix, [(1, n, 40e-6, 1e12)], dump_every,
+                                 dump_every * n_dumps, dump_file), "near_wall")
+    frames = read_dump(dump_file)
+    st = [s for s in sorted(frames) if s > 0]
+    y = np.concatenate([frames[s][:, 3] for s in st])
+    up = np.concatenate([frames[s][:, UP] for s in st])
+    moved = max(float(np.max(np.abs(frames[s][:, X] - frames[0][:, X]))) for s in st)
+    y_plus = y * u_tau / NU_F
+    expect = sigma2 * damped_fraction(y_plus)
+    ok = moved < 1e-9 and y_plus.max() < 30
+    print("%s near_wall: %d samples at y+ %.2f-%.2f (particles moved at most %.1e m)"
+          % ("OK" if ok else "FAIL", y.size, y_plus.min(), y_plus.max(), moved))
+    for lo in range(0, 30, 5):
+        sel = (y_plus >= lo) & (y_plus < lo + 5)
+        s2 = expect[sel]
+        ratio = float(np.sum(up[sel, 1] ** 2) / np.sum(s2))
+        tol = Z * math.sqrt(2 * np.sum(s2 ** 2)) / np.sum(s2)
+        good = abs(ratio - 1) <= tol
+        ok &= good
+        print("%s near_wall y+ %2d-%2d: <v'^2> / ((2k/3) f(y+)) = %.4f (tol %.4f), f = %.4f on "
+              "average, %d samples" % ("OK" if good else "FAIL", lo, lo + 5, ratio, tol,
+                                       float(np.mean(s2)) / sigma2, s2.size))
+    for c, name in ((0, "x"), (2, "z")):
+        var = float(np.mean(up[:, c] ** 2))
+        tol = Z * math.sqrt(2.0 / up.shape[0])
+        good = abs(var / sigma2 - 1) <= tol
+        ok &= good
+        print("%s near_wall tangential %s: variance %.4f x 2k/3 (tol %.4f)"
+              % ("OK" if good else "FAIL", name, var / sigma2, tol))
+    if not ok:
+        sys.exit("FAIL near_wall")
+
+
 def check_every_eddy(args, tmp):
     k, t_l, c_l, dt = 0.015, 0.00615, 0.15, 1e-4   # T_e = 2 T_L = 123 steps
     eps = c_l * k / t_l
@@ -334,18 +473,26 @@ def check_every_eddy(args, tmp):
         sys.exit("FAIL every_eddy")
 
 
-def small_case(args, tmp, model):
+# The MPI and restart cases: the model, its crossing, extra keywords. The field's outer cells (the
+# patch `walls`) are 7.5 mm wall cells over the domain's edges: y+ < 30 within 6.7 mm of them.
+SMALL_CASES = {"drw": ("drw", "yes", ""), "crw": ("crw", "yes", ""),
+               "drw_near_wall": ("drw", "yes", " near_wall damping wall_profile spalding"),
+               "crw_csanady": ("crw", "csanady", " wall_profile spalding")}
+
+
+def small_case(args, tmp, case):
+    model, crossing, extra = SMALL_CASES[case]
     L = 0.02
     field = make_field(args, tmp, "mpi.h5", (-0.005,) * 3, (L + 0.005,) * 3, (4, 4, 4), 0.015,
                        0.15 * 0.015 / 0.005, u=(0.3, 0.1, 0))
     fix = ("fix cfd all cfd/frozen file %s buoyancy no lift off magnus off torque off "
-           "dispersion %s crossing yes every 7 "
-           "seed 77" % (field, model))
+           "dispersion %s crossing %s every 7 "
+           "seed 77%s" % (field, model, crossing, extra))
     return (0, L, 0, L, 0, L), fix
 
 
 def check_mpi(args, tmp):
-    for model in ("drw", "crw"):
+    for model in SMALL_CASES:
         box, fix = small_case(args, tmp, model)
         out = {}
         for np_ in (1, 2):
@@ -365,7 +512,7 @@ def check_mpi(args, tmp):
 
 
 def check_restart(args, tmp):
-    for model in ("drw", "crw"):
+    for model in SMALL_CASES:
         box, fix = small_case(args, tmp, model)
         n = 500
         common = dict(box=box, boundary="p p p", dt=1e-4, fix_line=fix,
@@ -390,6 +537,8 @@ def check_errors(args, tmp):
     L = 0.01
     good = make_field(args, tmp, "g.h5", (-0.002,) * 3, (L + 0.002,) * 3, (2, 2, 2), 0.01, 0.1)
     laminar = make_field(args, tmp, "lam.h5", (-0.002,) * 3, (L + 0.002,) * 3, (2, 2, 2), None, 0)
+    open_box = make_field(args, tmp, "open.h5", (-0.002,) * 3, (L + 0.002,) * 3, (2, 2, 2), 0.01,
+                          0.1, walls="none")
     base = "fix cfd all cfd/frozen file %s buoyancy no lift off magnus off torque off "
     cases = [
         (base % good + "dispersion rw", ["dispersion 'rw' unknown; valid: off, drw, crw"]),
@@ -399,6 +548,15 @@ def check_errors(args, tmp):
         (base % good + "dispersion drw fluctuation random", ["fluctuation 'random' unknown"]),
         (base % good + "dispersion drw seed 0", ["seed '0' invalid; must be an integer >= 1"]),
         (base % laminar + "dispersion drw", ["dispersion needs k and epsilon", laminar]),
+        (base % good + "dispersion drw crossing csanady", ["crossing csanady needs dispersion crw"]),
+        (base % good + "dispersion crw near_wall damping", ["near_wall damping needs dispersion drw"]),
+        (base % good + "dispersion drw near_wall dampen",
+         ["near_wall 'dampen' unknown; valid: off, damping"]),
+        (base % good + "wall_profile log", ["wall_profile 'log' unknown; valid: linear, spalding"]),
+        (base % open_box + "wall_profile spalding",
+         ["wall_profile spalding needs a wall patch", open_box]),
+        (base % open_box + "dispersion drw near_wall damping", ["near_wall damping needs a wall patch"]),
+        (base % laminar + "wall_profile spalding", ["wall_profile spalding needs k", laminar]),
     ]
     for i, (line, expected) in enumerate(cases):
         text = script((0, L, 0, L, 0, L), "p p p", 1e-4, line, [(1, 1, 40e-6, 2500.0)], 1, 1,
@@ -412,7 +570,8 @@ def check_errors(args, tmp):
         print("OK error: %s" % errors[0].strip())
 
 
-CHECKS = {"homogeneous_drw": lambda a, t: check_homogeneous(a, t, "drw"),
+CHECKS = {"csanady": check_csanady, "near_wall": check_near_wall,
+          "homogeneous_drw": lambda a, t: check_homogeneous(a, t, "drw"),
           "homogeneous_crw": lambda a, t: check_homogeneous(a, t, "crw"),
           "well_mixed": check_well_mixed, "every_eddy": check_every_eddy, "mpi": check_mpi,
           "restart": check_restart, "errors": check_errors}

@@ -8,8 +8,13 @@
 // with --k-wave A P both multiplied by 1 + A sin(2 pi y / P) (k/epsilon stays uniform; a period P
 // equal to the box's y length makes it periodic there): the dispersion tests' fields.
 //
+// The boundary faces form the patch `walls`; with --walls AXES (e.g. `y`) only the faces normal to
+// those axes do, the others are the patch `sides` (a channel between two walls: the near-wall
+// tests of fix cfd/frozen).
+//
 // make_box_field OUT.h5 --box X0 Y0 Z0 X1 Y1 Z1 --cells NX NY NZ [--U UX UY UZ] [--shear G]
 //                [--rho RHO] [--nu NU] [--no-vorticity] [--k K --epsilon E [--k-wave A P]]
+//                [--walls AXES]
 //                                                              (SI: m, m/s, 1/s, kg/m3, m2/s)
 #include <cmath>
 #include <cstdio>
@@ -40,6 +45,7 @@ struct Args {
   double k = -1;        // < 0: no k, epsilon in the file
   double epsilon = 0;
   double wave_amplitude = 0, wave_period = 1;
+  bool wall[3] = {true, true, true};  // boundary faces normal to x, y, z are the patch `walls`
 };
 
 [[noreturn]] void usage(const char* why) {
@@ -95,6 +101,10 @@ Args parse(int argc, char** argv) {
       need(2);
       a.wave_amplitude = number(argv[++i]);
       a.wave_period = number(argv[++i]);
+    } else if (k == "--walls") {
+      need(1);
+      const std::string axes = argv[++i];
+      for (int d = 0; d < 3; ++d) a.wall[d] = axes.find("xyz"[d]) != std::string::npos;
     } else if (k == "--no-vorticity") {
       a.vorticity = false;
     } else {
@@ -125,6 +135,8 @@ FieldMesh box_mesh(const Args& a) {
       }
   m.face_offsets.push_back(0);
   m.patch_names = {"walls"};
+  if (!(a.wall[0] && a.wall[1] && a.wall[2])) m.patch_names.push_back("sides");
+  int axis = 0;  // the normal of the faces being added
   auto add_face = [&](std::array<std::int64_t, 4> p, bool flip, std::int64_t owner,
                       std::int64_t neighbour) {
     if (flip) std::swap(p[1], p[3]);
@@ -132,7 +144,7 @@ FieldMesh box_mesh(const Args& a) {
     m.face_offsets.push_back(static_cast<std::int64_t>(m.face_points.size()));
     m.owner.push_back(owner);
     m.neighbour.push_back(neighbour);
-    m.face_patch.push_back(neighbour < 0 ? 0 : -1);
+    m.face_patch.push_back(neighbour >= 0 ? -1 : a.wall[axis] ? 0 : 1);
   };
   // Face normal to x at point index i (spans j..j+1, k..k+1), oriented +x; same for y, z.
   auto xface = [&](int i, int j, int k) {
@@ -146,6 +158,7 @@ FieldMesh box_mesh(const Args& a) {
   };
   for (int pass = 0; pass < 2; ++pass) {  // internal faces first, then the boundary
     const bool internal = pass == 0;
+    axis = 0;
     for (int k = 0; k < nz; ++k)
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i <= nx; ++i) {
@@ -153,6 +166,7 @@ FieldMesh box_mesh(const Args& a) {
           if (!internal && i == 0) add_face(xface(i, j, k), true, cid(0, j, k), -1);
           if (!internal && i == nx) add_face(xface(i, j, k), false, cid(nx - 1, j, k), -1);
         }
+    axis = 1;
     for (int k = 0; k < nz; ++k)
       for (int j = 0; j <= ny; ++j)
         for (int i = 0; i < nx; ++i) {
@@ -160,6 +174,7 @@ FieldMesh box_mesh(const Args& a) {
           if (!internal && j == 0) add_face(yface(i, j, k), true, cid(i, 0, k), -1);
           if (!internal && j == ny) add_face(yface(i, j, k), false, cid(i, ny - 1, k), -1);
         }
+    axis = 2;
     for (int k = 0; k <= nz; ++k)
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {

@@ -23,6 +23,8 @@ def _prime_seed(v):
 SHAPES = ("sphere", "prolate", "oblate", "superquadric")   # particle_shape.py
 DRAG_LAWS = ("difelice", "holzer_sommerfeld")                # fix cfd/frozen `drag`
 DISPERSION = ("off", "drw", "crw")                           # fix cfd/frozen `dispersion`
+NEAR_WALL = ("off", "damping")                               # fix cfd/frozen `near_wall`
+WALL_PROFILE = ("linear", "spalding")                        # fix cfd/frozen `wall_profile`
 
 
 DEM_PARAMS = [
@@ -102,6 +104,13 @@ DEM_PARAMS = [
     ("dem.dispersion_time", "float", 0.15, "-", "> 0", _pos,
      "fix cfd/frozen `lagrangian_time`: C_L of T_L = C_L k/eps (0.15 Fluent's k-epsilon value; "
      "0.1006 Gosman-Ioannides' eddy lifetime; 0.5 OpenFOAM's k/eps; docs/fix_cfd_frozen.md)"),
+    ("dem.near_wall", "choice", "off", "-", ", ".join(NEAR_WALL), lambda v: v in NEAR_WALL,
+     "fix cfd/frozen `near_wall`: damping (with dem.dispersion = drw) scales the wall-normal "
+     "fluctuation below y+ = 30 to the channel-DNS profile (docs/fix_cfd_frozen.md)"),
+    ("dem.wall_profile", "choice", "linear", "-", ", ".join(WALL_PROFILE),
+     lambda v: v in WALL_PROFILE,
+     "fix cfd/frozen `wall_profile`: mean gas velocity below the wall-cell centres, the linear "
+     "interpolant or Spalding's law of the wall (the solved flow rate within 0.5 %)"),
     ("dem.finnie", "float", 0.0, "1/Pa", ">= 0 (0: off)", _nonneg,
      "k_finnie of LIGGGHTS' built-in Finnie wear, recorded beside SIEM for comparison (0: off)"),
     ("dem.seed", "int", 15485863, "-", "prime > 10000", _prime_seed,

@@ -347,6 +347,10 @@ def build(v, bend, bounds, resume_step=None, feed_ended=False):
         if v["dem.dispersion"] != "off":   # the random stream is keyed on dem.seed and the atom tag
             drag += (f" dispersion {v['dem.dispersion']} lagrangian_time "
                      f"{_g(v['dem.dispersion_time'])} seed {v['dem.seed']}")
+            if v["dem.near_wall"] != "off":
+                drag += f" near_wall {v['dem.near_wall']}"
+        if v["dem.wall_profile"] != "linear":
+            drag += f" wall_profile {v['dem.wall_profile']}"
         add(f"fix gas all cfd/frozen file ../field.h5 every {gas_every}{drag}   "
             "# drag, lift, Magnus, buoyancy, torque (eqs. 11-26), held between evaluations")
     if multirate:

@@ -1,0 +1,32 @@
+// Spalding's wall profile in the wall cells (wall_profile.h).
+#include "wall_profile.h"
+
+#include "physics/near_wall.h"
+#include "physics/vec3.h"
+
+namespace erodem::field {
+
+Location sample_wall_profile(const FrozenField& field, const Vec3& x, Hint& hint, double nu,
+                             GasSample& out, WallPoint* wall, bool* in_wall_cell) {
+  namespace ph = erodem::physics;
+  if (in_wall_cell) *in_wall_cell = false;
+  const Location loc = field.sample(x, hint, out);
+  if (loc == Location::Outside) return loc;
+  WallPoint w;
+  if (!field.wall_point(hint, x, w)) return loc;
+  if (in_wall_cell) *in_wall_cell = true;
+  if (wall) *wall = w;
+  const double u_tau = ph::friction_velocity_from_k(w.k_centre);
+  if (!(w.y < w.y_centre) || !(u_tau > 0.0) || !(nu > 0.0)) return loc;
+  const double u_plus_centre = ph::spalding_u_plus(w.y_centre * u_tau / nu);
+  if (!(u_plus_centre > 0.0)) return loc;
+  Hint h = hint;
+  GasSample above;
+  if (field.sample(ph::operator+(x, ph::operator*(w.y_centre - w.y, w.normal)), h, above) ==
+      Location::Outside)
+    return loc;  // (a concave corner: keep the interpolant)
+  out.U = ph::operator*(ph::spalding_u_plus(w.y * u_tau / nu) / u_plus_centre, above.U);
+  return loc;
+}
+
+}  // namespace erodem::field
