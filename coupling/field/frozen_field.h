@@ -37,11 +37,14 @@ enum class Location { Inside, Outside };
 // Where a point of a wall cell (a cell with a face on a wall patch) is relative to the wall:
 // distance y to the wall [m] (linear in each tet between the vertices' distances to the cell's
 // wall faces: exact for a planar wall), the unit wall normal into the gas (the cell's), the cell
-// centre's distance y_centre [m] and the cell-centre k [m2/s2] (what the wall functions use).
+// centre's distance y_centre [m], the cell's height (its farthest vertex from the wall) [m], and
+// the cell-centre values of U [m/s] and k [m2/s2] (what the wall functions use).
 struct WallPoint {
   double y = 0;
   Vec3 normal{0, 0, 0};
   double y_centre = 0;
+  double height = 0;
+  Vec3 u_centre{0, 0, 0};
   double k_centre = 0;
 };
 

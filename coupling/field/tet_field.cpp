@@ -317,7 +317,7 @@ void TetField::build_walls(const FieldMesh& m) {
     if (cell_wall[c] < 0) {
       cell_wall[c] = static_cast<std::int32_t>(planes.size());
       planes.emplace_back();
-      wall_cells_.push_back({{0, 0, 0}, 0.0, c});
+      wall_cells_.push_back({{0, 0, 0}, 0.0, 0.0, c});
     }
     // The face normal points out of the owner, i.e. into the wall: the gas side is -normal.
     planes[cell_wall[c]].push_back(
@@ -349,6 +349,7 @@ void TetField::build_walls(const FieldMesh& m) {
                           : (on_wall[static_cast<std::size_t>(v)] ? 0.0
                                                                   : distance(planes[w], mesh_point(m, v)));
       }
+      for (double dj : wt.d) wc.height = std::max(wc.height, dj);
       tet_wall_[t] = static_cast<std::int32_t>(wall_tets_.size());
       wall_tets_.push_back(wt);
     }
@@ -366,7 +367,10 @@ bool TetField::wall_point(Hint hint, const Vec3& x, WallPoint& out) const {
   out.y = std::max(0.0, l[0] * wt.d[0] + l[1] * wt.d[1] + l[2] * wt.d[2] + l[3] * wt.d[3]);
   out.normal = wc.normal;
   out.y_centre = wc.y_centre;
-  out.k_centre = values_[static_cast<std::size_t>(n_points_ + wc.cell)].v[6];
+  out.height = wc.height;
+  const double* centre = values_[static_cast<std::size_t>(n_points_ + wc.cell)].v;
+  out.u_centre = {centre[0], centre[1], centre[2]};
+  out.k_centre = centre[6];
   return true;
 }
 

@@ -85,6 +85,7 @@ private:
   struct WallCell {
     Vec3 normal;        // unit, into the gas
     double y_centre;    // cell centre's distance to the cell's wall faces [m]
+    double height;      // the largest vertex distance of the cell [m]
     std::int64_t cell;
   };
   struct WallTet {

@@ -17,15 +17,10 @@ Location sample_wall_profile(const FrozenField& field, const Vec3& x, Hint& hint
   if (in_wall_cell) *in_wall_cell = true;
   if (wall) *wall = w;
   const double u_tau = ph::friction_velocity_from_k(w.k_centre);
-  if (!(w.y < w.y_centre) || !(u_tau > 0.0) || !(nu > 0.0)) return loc;
-  const double u_plus_centre = ph::spalding_u_plus(w.y_centre * u_tau / nu);
-  if (!(u_plus_centre > 0.0)) return loc;
-  Hint h = hint;
-  GasSample above;
-  if (field.sample(ph::operator+(x, ph::operator*(w.y_centre - w.y, w.normal)), h, above) ==
-      Location::Outside)
-    return loc;  // (a concave corner: keep the interpolant)
-  out.U = ph::operator*(ph::spalding_u_plus(w.y * u_tau / nu) / u_plus_centre, above.U);
+  if (!(u_tau > 0.0) || !(nu > 0.0) || !(w.height > 0.0)) return loc;
+  const double mean = ph::spalding_mean_u_plus(w.height * u_tau / nu);
+  if (!(mean > 0.0)) return loc;
+  out.U = ph::operator*(ph::spalding_u_plus(w.y * u_tau / nu) / mean, w.u_centre);
   return loc;
 }
 

@@ -1,12 +1,13 @@
 // The wall-function-consistent mean gas velocity in the wall cells (docs/physics.md "Near-wall
-// gas"): the linear interpolant runs from the no-slip 0 at the wall points to the cell-centre
-// value across a cell whose centre sits in the log layer (y+ ~ 30), which a log profile is not;
-// the sampled field then carries 1.5-2.4 % less flow than the solve. Below the cell centre's height
-// this replaces it by Spalding's law of the wall scaled to the field there:
-//   U(x) = U_lin(x + (y_c - y) n) u+(y+) / u+(y_c+),   y+ = y u_tau / nu,
-// u_tau = C_mu^(1/4) k_c^(1/2) of the wall cell's centre (as the wall functions of the solve),
-// U_lin the ordinary interpolant at the point y_c above the same wall point (continuous at
-// y = y_c, no slip at y = 0, the lateral variation of the interpolant kept).
+// gas"). The linear interpolant runs from the no-slip 0 at the wall points to the point values at
+// the wall cell's top, and across the cell it dips far below the cell value (at the centre's
+// height beside the centre it is ~0.7 of it): the sampled field carries 1.5-2.4 % less flow than
+// the solve, nearly all of it in the wall cells. Here a point of a wall cell takes instead
+//   U(x) = U_c u+(y+) / <u+>_cell,   y+ = y u_tau / nu,  u_tau = C_mu^(1/4) k_c^(1/2),
+// U_c and k_c the cell's centre values, u+ Spalding's law of the wall and <u+>_cell its mean over
+// the cell's height h (0 <= y <= h): the law of the wall's shape, no slip at the wall, and the
+// cell value as the mean over the cell (the finite-volume meaning of a cell value), so that the
+// flow through the wall cells is the solve's.
 #pragma once
 
 #include "frozen_field.h"

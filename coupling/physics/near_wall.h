@@ -48,6 +48,24 @@ inline double spalding_u_plus(double y_plus) {
   return u;
 }
 
+// Mean of Spalding's u+ over 0 <= y+ <= top [-], by parts: (u+ y+ - int_0^u+ y+(u) du) / top with
+// the integral in closed form, U^2/2 + [(e^(kappa U) - 1)/kappa - U - kappa U^2/2 - kappa^2 U^3/6
+// - kappa^3 U^4/24] / E at U = u+(top).
+inline double spalding_mean_u_plus(double top) {
+  if (!(top > 0.0)) return 0.0;
+  const double u = spalding_u_plus(top), k = kKarman, ku = k * u;
+  // e^(ku) - 1 - ku - ku^2/2 - ku^3/6 - ku^4/24, summed as a series where it cancels (ku < 1)
+  double tail = 0.0;
+  if (ku < 1.0) {
+    double term = ku * ku * ku * ku / 24.0;
+    for (int n = 5; n < 30; ++n) tail += (term *= ku / n);
+  } else {
+    tail = std::exp(ku) - 1.0 - ku - 0.5 * ku * ku - ku * ku * ku / 6.0 - ku * ku * ku * ku / 24.0;
+  }
+  const double integral = 0.5 * u * u + tail / (k * kWallE);
+  return (u * top - integral) / top;
+}
+
 // Wall-normal Reynolds stress <v'v'>/u_tau^2 of turbulent channel flow at Re_tau = 590 (DNS of
 // Moser, Kim & Mansour, Phys. Fluids 11 (1999) 943, file chan590.reystress), at y+ = j 2.2937
 // (j = 0..14, the profile resampled at uniform y+ as distributed with the SEM inflow generator

@@ -84,28 +84,36 @@ TEST(WallProfile, WallDistanceAndNormalInAChannel) {
   EXPECT_NEAR(w.normal[1], -1.0, 1e-15);
 }
 
-TEST(WallProfile, SpaldingBelowTheCellCentreUnchangedAbove) {
+TEST(WallProfile, SpaldingShapeWithTheCellValueAsItsMean) {
   const FieldData d = channel();
   const TetField f(d, "channel");
   const double u_tau = std::pow(0.09, 0.25) * std::sqrt(0.015);  // C_mu^(1/4) k^(1/2)
-  const double up_centre = spalding_u_plus(0.5 * kH * u_tau / d.nu);
-  for (double y : {1e-6, 1e-4, 5e-4, 0.002, 0.0049}) {
+  // Mean of u+ over the cell's height h = kH, by the midpoint rule on 20000 intervals.
+  const int n = 20000;
+  double mean = 0;
+  for (int i = 0; i < n; ++i) mean += spalding_u_plus((i + 0.5) / n * kH * u_tau / d.nu) / n;
+  for (double y : {1e-6, 1e-4, 5e-4, 0.002, 0.0049, 0.0051, 0.008, 0.0099}) {
     const Vec3 x{0.006, y, 0.013};
     Hint h = kNoHint;
     GasSample s;
     bool wall_cell = false;
-    ASSERT_EQ(sample_wall_profile(f, x, h, d.nu, s, nullptr, &wall_cell), Location::Inside);
+    WallPoint w;
+    ASSERT_EQ(sample_wall_profile(f, x, h, d.nu, s, &w, &wall_cell), Location::Inside);
     EXPECT_TRUE(wall_cell);
-    const double expected = spalding_u_plus(y * u_tau / d.nu) / up_centre;
-    EXPECT_NEAR(s.U[0], expected, 1e-9) << "y = " << y;
+    EXPECT_NEAR(w.height, kH, 1e-15);
+    EXPECT_NEAR(s.U[0], spalding_u_plus(y * u_tau / d.nu) / mean, 1e-7) << "y = " << y;
     EXPECT_NEAR(s.U[1], 0.0, 1e-15);
   }
-  for (double y : {0.0051, 0.008, 0.012}) {  // above the centre: the interpolant (here 1)
-    Hint h = kNoHint;
+  // The cell value (1) is the profile's mean over the cell: the wall cells carry the solve's flow.
+  double sampled = 0;
+  Hint h = kNoHint;
+  for (int i = 0; i < 1000; ++i) {
     GasSample s;
-    ASSERT_EQ(sample_wall_profile(f, {0.006, y, 0.013}, h, d.nu, s), Location::Inside);
-    EXPECT_NEAR(s.U[0], 1.0, 1e-14) << "y = " << y;
+    ASSERT_EQ(sample_wall_profile(f, {0.0137, (i + 0.5) / 1000 * kH, 0.0071}, h, d.nu, s),
+              Location::Inside);
+    sampled += s.U[0] / 1000;
   }
+  EXPECT_NEAR(sampled, 1.0, 1e-4);
 }
 
 TEST(WallProfile, NoWallPatchNoWallCells) {

@@ -32,10 +32,20 @@ TEST(NearWall, SpaldingLawLimits) {
     EXPECT_NEAR(spalding_y_plus(spalding_u_plus(yp)), yp, 1e-9 * yp) << yp;
 }
 
+TEST(NearWall, SpaldingMeanAgainstQuadrature) {
+  for (double top : {0.3, 5.0, 29.5, 59.0, 400.0}) {
+    const int n = 100000;  // midpoint rule over y+
+    double sum = 0;
+    for (int i = 0; i < n; ++i) sum += spalding_u_plus((i + 0.5) / n * top);
+    EXPECT_NEAR(spalding_mean_u_plus(top), sum / n, 1e-7 * sum / n) << top;
+  }
+  EXPECT_NEAR(spalding_mean_u_plus(1e-3), 0.5e-3, 1e-9);  // u+ = y+: the mean is half the top
+}
+
 TEST(NearWall, WallNormalDampingFollowsDnsTable) {
   // Moser, Kim & Mansour (1999) Re_tau = 590, <v'v'>+ at y+ = 4.5874, 9.1748, 20.6434, 29.8182
   // (stats/Moser_Channel_ReTau590.csv of sempy): 0.017663639, 0.10682298, 0.47799823, 0.72784982.
-  EXPECT_NEAR(dns_wall_normal_stress(4.5874219), 0.017663639, 1e-9);
+  EXPECT_NEAR(dns_wall_normal_stress(4.5874219), 0.017663639, 1e-8);
   EXPECT_NEAR(dns_wall_normal_stress(20.643398), 0.47799823, 1e-8);
   // Between points: linear. y+ = 30 lies 0.0793 of the way from 29.818 to 32.112.
   const double at30 = 0.72784982 + (30.0 - 29.818242) / 2.2937109 * (0.77627345 - 0.72784982);

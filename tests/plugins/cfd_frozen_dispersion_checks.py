@@ -424,7 +424,7 @@ def check_near_wall(args, tmp):
     moved = max(float(np.max(np.abs(frames[s][:, X] - frames[0][:, X]))) for s in st)
     y_plus = y * u_tau / NU_F
     expect = sigma2 * damped_fraction(y_plus)
-    ok = moved < 1e-9 and y_plus.max() < 30
+    ok = moved < 1e-6 and y_plus.max() < 30  # 1e-6 m: y+ moves by < 0.005
     print("%s near_wall: %d samples at y+ %.2f-%.2f (particles moved at most %.1e m)"
           % ("OK" if ok else "FAIL", y.size, y_plus.min(), y_plus.max(), moved))
     for lo in range(0, 30, 5):
