@@ -3,11 +3,14 @@
 // the wall cell's top, and across the cell it dips far below the cell value (at the centre's
 // height beside the centre it is ~0.7 of it): the sampled field carries 1.5-2.4 % less flow than
 // the solve, nearly all of it in the wall cells. Here a point of a wall cell takes instead
-//   U(x) = U_c u+(y+) / <u+>_cell,   y+ = y u_tau / nu,  u_tau = C_mu^(1/4) k_c^(1/2),
-// U_c and k_c the cell's centre values, u+ Spalding's law of the wall and <u+>_cell its mean over
-// the cell's height h (0 <= y <= h): the law of the wall's shape, no slip at the wall, and the
-// cell value as the mean over the cell (the finite-volume meaning of a cell value), so that the
-// flow through the wall cells is the solve's.
+//   U(x) = U_c u+(y+) / <u+> + (3 eta^2 - 2 eta) [U_lin(x_top) - U_c u+(h+) / <u+>],
+// y+ = y u_tau / nu, u_tau = C_mu^(1/4) k_c^(1/2), U_c and k_c the cell's centre values, u+
+// Spalding's law of the wall, <u+> its mean over the cell's height h, eta = y/h, and U_lin(x_top)
+// the ordinary interpolant at x_top = x + (h - y) n, where the wall-normal line meets the cell's
+// top. The first term is the law of the wall with the cell value as its mean over the cell (the
+// finite-volume meaning of a cell value); the second has zero mean over the height, vanishes at
+// the wall and makes U continuous with the next cell's interpolant at the top. So: no slip, the
+// law of the wall's shape, and the flow through the wall cells is the solve's.
 #pragma once
 
 #include "frozen_field.h"

@@ -84,7 +84,7 @@ TEST(WallProfile, WallDistanceAndNormalInAChannel) {
   EXPECT_NEAR(w.normal[1], -1.0, 1e-15);
 }
 
-TEST(WallProfile, SpaldingShapeWithTheCellValueAsItsMean) {
+TEST(WallProfile, LawOfTheWallWithTheCellValueAsItsMeanContinuousAtTheTop) {
   const FieldData d = channel();
   const TetField f(d, "channel");
   const double u_tau = std::pow(0.09, 0.25) * std::sqrt(0.015);  // C_mu^(1/4) k^(1/2)
@@ -101,7 +101,11 @@ TEST(WallProfile, SpaldingShapeWithTheCellValueAsItsMean) {
     ASSERT_EQ(sample_wall_profile(f, x, h, d.nu, s, &w, &wall_cell), Location::Inside);
     EXPECT_TRUE(wall_cell);
     EXPECT_NEAR(w.height, kH, 1e-15);
-    EXPECT_NEAR(s.U[0], spalding_u_plus(y * u_tau / d.nu) / mean, 1e-7) << "y = " << y;
+    // The blend to the interpolant at the cell's top (1 here): (3 eta^2 - 2 eta) times the gap.
+    const double eta = y / kH;
+    const double gap = 1.0 - spalding_u_plus(kH * u_tau / d.nu) / mean;
+    EXPECT_NEAR(s.U[0], spalding_u_plus(y * u_tau / d.nu) / mean + eta * (3 * eta - 2) * gap, 1e-7)
+        << "y = " << y;
     EXPECT_NEAR(s.U[1], 0.0, 1e-15);
   }
   // The cell value (1) is the profile's mean over the cell: the wall cells carry the solve's flow.
@@ -114,6 +118,12 @@ TEST(WallProfile, SpaldingShapeWithTheCellValueAsItsMean) {
     sampled += s.U[0] / 1000;
   }
   EXPECT_NEAR(sampled, 1.0, 1e-4);
+  // Continuous at the cell's top (y = kH) with the next cell's interpolant (1).
+  Hint ht = kNoHint;
+  GasSample below;
+  ASSERT_EQ(sample_wall_profile(f, {0.0137, kH * (1 - 1e-9), 0.0071}, ht, d.nu, below),
+            Location::Inside);
+  EXPECT_NEAR(below.U[0], 1.0, 1e-6);
 }
 
 TEST(WallProfile, NoWallPatchNoWallCells) {
