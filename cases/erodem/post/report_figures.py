@@ -82,6 +82,19 @@ def extrados_figure(out, name, title, rds, vary=None, labels=None):
     return Figure(name, title, png, csv)
 
 
+def map_columns(maps):
+    """The CSV columns of wall maps [(label, row edges, phi edges, rate[row, phi]), ...]: label,
+    row lo/hi, phi lo/hi, rate, one line per cell (rows first)."""
+    cols = [[] for _ in range(6)]
+    for lbl, re_, pe, rate in maps:
+        ti, pj = np.meshgrid(np.arange(len(re_) - 1), np.arange(len(pe) - 1), indexing="ij")
+        ti, pj = ti.ravel(), pj.ravel()
+        for c, v in zip(cols, ([lbl] * len(ti), re_[ti], re_[ti + 1], pe[pj], pe[pj + 1],
+                               rate.ravel())):
+            c.extend(v)
+    return cols
+
+
 def map_figure(out, name, title, rds, vary, labels=None):
     """Unrolled wall maps of a sweep on one colour scale (Figs. 6, 14a); labels as in
     extrados_figure."""
@@ -89,13 +102,7 @@ def map_figure(out, name, title, rds, vary, labels=None):
         return Figure(name, title, note="no run with wear data")
     maps = [(labels[d.run.name] if labels else label(d, vary), d.prof.map_theta_edges, d.prof.map_phi_edges,
              d.prof.map_rate * d.scale) for d in rds]
-    cols = [[], [], [], [], [], []]
-    for lbl, te, pe, rate in maps:
-        ti, pj = np.meshgrid(np.arange(len(te) - 1), np.arange(len(pe) - 1), indexing="ij")
-        ti, pj = ti.ravel(), pj.ravel()
-        for c, v in zip(cols, ([lbl] * len(ti), te[ti], te[ti + 1], pe[pj], pe[pj + 1],
-                               rate.ravel())):
-            c.extend(v)
+    cols = map_columns(maps)
     png, csv = os.path.join(out, f"{name}.png"), os.path.join(out, f"{name}.csv")
     write_csv(csv, ["run", "theta_lo_deg", "theta_hi_deg", "phi_lo_deg", "phi_hi_deg", "rate_m_s"],
               cols, {"phi": "0 = extrados, +-180 = intrados", "scaling": SCALE_NOTE,

@@ -41,7 +41,8 @@ from erodem_gas.bend import OUTLET
 from . import binning
 from .particles import bend_sector_speeds
 from .post import write_csv
-from .report_figures import PARTICLE_GLOB, SCALE_NOTE, Figure, extrados_figure, map_figure
+from .report_figures import (PARTICLE_GLOB, SCALE_NOTE, Figure, extrados_figure, map_columns,
+                             map_figure)
 from .report_findings import (NOT_DECIDED, NOT_SUPPORTED, PARTLY, SUPPORTED, Verdict, compare,
                               trend)
 
@@ -258,13 +259,7 @@ def outlet_map_figure(out, name, title, rds, labels):
     if not rds:
         return Figure(name, title, note="no run with wear data")
     maps = [(labels[d.run.name],) + outlet_map(d) for d in rds]
-    cols = [[] for _ in range(6)]
-    for lbl, xe, pe, rate in maps:
-        ti, pj = np.meshgrid(np.arange(len(xe) - 1), np.arange(len(pe) - 1), indexing="ij")
-        ti, pj = ti.ravel(), pj.ravel()
-        for c, v in zip(cols, ([lbl] * len(ti), xe[ti], xe[ti + 1], pe[pj], pe[pj + 1],
-                               rate.ravel())):
-            c.extend(v)
+    cols = map_columns(maps)
     png, csv = os.path.join(out, f"{name}.png"), os.path.join(out, f"{name}.csv")
     write_csv(csv, ["run", "x_lo_d", "x_hi_d", "phi_lo_deg", "phi_hi_deg", "rate_m_s"], cols,
               {"x": "distance along the outlet leg from the bend outlet, pipe diameters",
