@@ -1,6 +1,7 @@
 // fix multirate (see fix_multirate.h; docs/fix_multirate.md, docs/multirate.md).
 #include "fix_multirate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -19,8 +20,8 @@
 #include "fix_wall_gran_facet_merge.h"
 #include "force.h"
 #include "modify.h"
+#include "multirate_rotation.h"
 #include "neighbor.h"
-#include "parcel_contact.h"
 #include "tri_mesh.h"
 #include "update.h"
 
@@ -35,6 +36,10 @@ constexpr double kSphereInertia = 0.4;  // I = 0.4 m r^2 (solid sphere), as fix 
 // most about its approach speed again (the contact is dissipative). A particle not in contact
 // moves at most its free-flight reach until a contact begins and no faster after it.
 constexpr double kReachInContact = 2.0;
+// Largest rotation [rad] of one NO_SQUISH step within a superquadric's long step: the scheme's
+// orientation error per step grows as the cube of the angle (about 1e-5 relative at 0.05 rad,
+// where a fixed run at dt_c is for a particle spinning at 0.05 / dt_c).
+constexpr double kMaxLongStepAngle = 0.05;
 
 using contact::Vec3;
 
@@ -112,13 +117,15 @@ void FixMultirate::init() {
   auto fail = [this](const std::string& what) {
     error->all(FLERR, (std::string(kStyle) + ": " + what).c_str());
   };
-  if (atom->superquadric_flag)
-    fail("superquadric particles are not supported yet (spheres only); integrate them with fix "
-         "nve/superquadric at the fixed step");
-  if (coarse_graining_settings(lmp).active)
-    fail("coarse-grain parcels (coarsegraining) are not supported yet; use the fixed step");
+  // Parcels (coarsegraining) need nothing of their own: LIGGGHTS' radius and mass are the
+  // parcel's (alpha r, alpha^3 m), so the bound uses the contact radius alpha r, and the wall
+  // fix's contact model reads the parcel contact law from the registry (parcel_contact.h).
+  superquadric_ = atom->superquadric_flag != 0;
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    fail("needs atom_style sphere or granular (radius, mass, omega, torque)");
+    fail("needs atom_style sphere, granular or superquadric (radius, mass, omega, torque)");
+  if (superquadric_ && (!atom->angmom_flag || atom->quaternion == nullptr || atom->inertia == nullptr))
+    fail("superquadric particles need angular momentum, orientation and inertia (atom_style "
+         "superquadric)");
   if (force->pair != nullptr)
     fail(std::string("particle-particle contacts are not sub-stepped: the run must have "
                      "`pair_style none` (this run has pair_style ") +
@@ -173,7 +180,7 @@ void FixMultirate::reset_dt() {
 }
 
 void FixMultirate::setup(int) {
-  long_steps_ = substepped_ = contact_substeps_ = forced_rebuilds_ = 0;
+  long_steps_ = substepped_ = contact_substeps_ = forced_rebuilds_ = rotation_steps_ = 0;
   lists_stale_ = true;
 }
 
@@ -273,18 +280,38 @@ bool FixMultirate::contact_possible(int i, double a_abs) const {
 }
 
 void FixMultirate::long_step(int i) {
-  // Velocity Verlet under the held force: exact for a constant force.
+  // Velocity Verlet under the held force: exact for a constant force. Superquadrics rotate by
+  // one NO_SQUISH step of Dt under the held torque (multirate_rotation.h), as fix
+  // nve/superquadric would at timestep Dt; the bound needs no orientation (bounding sphere).
   const double dtf = 0.5 * dt_ * force->ftm2v;
   const double dtfm = dtf / atom->rmass[i];
-  const double dtirotate = dtf / kSphereInertia / (atom->radius[i] * atom->radius[i] * atom->rmass[i]);
   double *x = atom->x[i], *v = atom->v[i], *f = atom->f[i];
   double *omega = atom->omega[i], *torque = atom->torque[i];
   for (int d = 0; d < 3; ++d) {
     v[d] += dtfm * f[d];
     x[d] += dt_ * v[d];
     v[d] += dtfm * f[d];
-    omega[d] += 2.0 * dtirotate * torque[d];
   }
+  if (superquadric_) {
+    // The rotation in M NO_SQUISH steps of Dt/M, each turning the body by at most
+    // kMaxLongStepAngle (a fast-spinning body would otherwise turn by radians in one step; the
+    // centre's path and the bound do not depend on it). M <= N while |omega| dt_c stays below
+    // that angle, i.e. never more rotation steps than the fixed path takes.
+    const double w = std::sqrt(omega[0] * omega[0] + omega[1] * omega[1] + omega[2] * omega[2]);
+    const int m = std::max(1, static_cast<int>(std::ceil(w * dt_ / kMaxLongStepAngle)));
+    const double h = dt_ / m;
+    const double kick = h * force->ftm2v;
+    for (int k = 0; k < m; ++k) {
+      multirate_rotation::first_half(h, kick, torque, atom->inertia[i], atom->quaternion[i],
+                                     atom->angmom[i], omega);
+      multirate_rotation::second_half(kick, torque, atom->inertia[i], atom->quaternion[i],
+                                      atom->angmom[i], omega);
+    }
+    rotation_steps_ += m;
+    return;
+  }
+  const double dtirotate = dtf / kSphereInertia / (atom->radius[i] * atom->radius[i] * atom->rmass[i]);
+  for (int d = 0; d < 3; ++d) omega[d] += 2.0 * dtirotate * torque[d];
 }
 
 void FixMultirate::sub_step(int i) {
@@ -315,13 +342,17 @@ void FixMultirate::sub_step(int i) {
   const LAMMPS_NS::bigint fine0 = (step_save - 1) * options_.substeps;
   const double half_skin = 0.5 * neighbor->skin;
 
+  const double kick = dtc_ * force->ftm2v;  // superquadrics: torque kick per sub-step
   update->dt = dtc_;
   for (int k = 1; k <= options_.substeps; ++k) {
     for (int d = 0; d < 3; ++d) {
       v[d] += dtfm * f_tot[d];
       x[d] += dtc_ * v[d];
-      omega[d] += dtirotate * t_tot[d];
+      if (!superquadric_) omega[d] += dtirotate * t_tot[d];
     }
+    if (superquadric_)
+      multirate_rotation::first_half(dtc_, kick, t_tot, atom->inertia[i], atom->quaternion[i],
+                                     atom->angmom[i], omega);
     const double dx = x[0] - x_build_[3 * i], dy = x[1] - x_build_[3 * i + 1],
                  dz = x[2] - x_build_[3 * i + 2];
     if (std::sqrt(dx * dx + dy * dy + dz * dz) > half_skin) {
@@ -345,8 +376,11 @@ void FixMultirate::sub_step(int i) {
       f_tot[d] = f_held[d] + stored[d];
       t_tot[d] = t_held[d] + stored[3 + d];
       v[d] += dtfm * f_tot[d];
-      omega[d] += dtirotate * t_tot[d];
+      if (!superquadric_) omega[d] += dtirotate * t_tot[d];
     }
+    if (superquadric_)
+      multirate_rotation::second_half(kick, t_tot, atom->inertia[i], atom->quaternion[i],
+                                      atom->angmom[i], omega);
   }
   update->dt = dt_save;
   update->ntimestep = step_save;
@@ -395,19 +429,26 @@ double FixMultirate::compute_vector(int n) {
 }
 
 void FixMultirate::post_run() {
-  double mine[3] = {long_steps_, substepped_, contact_substeps_}, all[3];
-  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  double mine[4] = {long_steps_, substepped_, contact_substeps_, rotation_steps_}, all[4];
+  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me != 0) return;
   const double particle_steps = all[0] + all[1];
   const double fixed = particle_steps * options_.substeps;
   const double taken = all[0] + all[2];
-  char line[512];
+  char line[1024];
   std::snprintf(line, sizeof line,
                 "fix multirate %s: %.0f particle-steps of %g s: %.0f long, %.0f sub-stepped "
                 "(%.0f contact sub-steps of %g s), %.0f forced neighbour rebuilds; "
                 "particle-steps at dt_c: fixed %.0f, multirate %.0f, ratio %.4g\n",
                 id, particle_steps, dt_, all[0], all[1], all[2], dtc_, forced_rebuilds_, fixed,
                 taken, taken > 0 ? fixed / taken : 0.0);
+  if (superquadric_) {
+    const size_t used = std::strlen(line);
+    std::snprintf(line + used, sizeof line - used,
+                  "fix multirate %s: superquadric rotation in the long steps: %.0f NO_SQUISH "
+                  "steps (%.4g per long step; at most %g rad each)\n",
+                  id, all[3], all[0] > 0 ? all[3] / all[0] : 0.0, kMaxLongStepAngle);
+  }
   if (screen) std::fputs(line, screen);
   if (logfile) std::fputs(line, logfile);
 }

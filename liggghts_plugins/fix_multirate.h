@@ -85,6 +85,7 @@ private:
   LAMMPS_NS::FixPropertyAtom* wall_force_ = nullptr;  // 6 per atom: f_w, torque_w
   int restart_substeps_ = 0;                          // N read from a restart file (0: none)
 
+  bool superquadric_ = false;  // atom_style superquadric: rotation by multirate_rotation.h
   double dt_ = 0;  // global step [s]
   double dtc_ = 0; // contact sub-step [s]
 
@@ -98,6 +99,7 @@ private:
   double substepped_ = 0;        // particle-steps resolved by sub-stepping
   double contact_substeps_ = 0;  // sub-steps taken (substepped_ x N)
   double forced_rebuilds_ = 0;
+  double rotation_steps_ = 0;    // superquadrics: NO_SQUISH steps taken within long steps
 };
 
 } // namespace erodem::plugins

@@ -429,7 +429,9 @@ void FixWallGranFacetMerge::resolve_particle_contacts(int iMesh, int ip, const i
   candidates_.clear();
   for (int k = 0; k < n_triangles; ++k) {
     Candidate c;
-    if (sphere_candidate(mesh, ip, triangles[k], c)) candidates_.push_back(c);
+    const bool touches = superquadric_ ? superquadric_candidate(mesh, ip, triangles[k], c)
+                                       : sphere_candidate(mesh, ip, triangles[k], c);
+    if (touches) candidates_.push_back(c);
   }
   if (!candidates_.empty())
     resolve_particle(iMesh, candidates_.data(), static_cast<int>(candidates_.size()));
@@ -437,9 +439,6 @@ void FixWallGranFacetMerge::resolve_particle_contacts(int iMesh, int ip, const i
 }
 
 void FixWallGranFacetMerge::collect_superquadric_candidates(int iMesh) {
-  // The mesh neighbour list holds the particles whose bounding sphere (atom radius) is near a
-  // triangle; a bounding sphere that does not reach the triangle cannot touch it, which spares
-  // the superquadric geometry most candidates.
   TriMesh* mesh = FixMesh_list_[iMesh]->triMesh();
   LAMMPS_NS::FixNeighlistMesh* neighbours = FixMesh_list_[iMesh]->meshNeighlist();
   const int nlocal = atom->nlocal;
@@ -448,36 +447,44 @@ void FixWallGranFacetMerge::collect_superquadric_candidates(int iMesh) {
     for (int iPart : neighbours->get_contact_list(iTri)) {
       if (iPart >= nlocal) continue;
       Candidate c;
-      c.particle = iPart;
-      c.triangle = iTri;
-      const double bound = mesh->resolveTriSphereContactBary(
-          iPart, iTri, atom->radius[iPart], x_[iPart], c.delta, c.bary, c.barysign, false);
-      if (bound > 0.0) continue;
-      superquadric::Triangle tri;
-      double node[3], sn[3];
-      for (int k = 0; k < 3; ++k) {
-        mesh->node(iTri, k, node);
-        tri.v[k] = superquadric::Vec3(node[0], node[1], node[2]);
-        tri.edge_active[k] = mesh->edgeActive(iTri, k);
-        tri.corner_active[k] = mesh->cornerActive(iTri, k);
-      }
-      mesh->surfaceNorm(iTri, sn);
-      const superquadric::Vec3 normal(sn[0], sn[1], sn[2]);
-      const superquadric::Vec3 x(x_[iPart][0], x_[iPart][1], x_[iPart][2]);
-      tri.n = (x - tri.v[0]).dot(normal) >= 0.0 ? normal : superquadric::Vec3(-normal);
-      const superquadric::WallContact wc =
-          superquadric::triangle_contact(shape_of(atom, iPart), pose_of(atom, x_[iPart], iPart), tri);
-      if (wc.kind == superquadric::ContactKind::None || !(wc.overlap > 0.0)) continue;
-      c.deltan = -wc.overlap;
-      c.barysign = wc.kind == superquadric::ContactKind::Face ? kFaceContact : 0;
-      for (int d = 0; d < 3; ++d) {
-        c.normal[d] = wc.normal[d];
-        c.r_c[d] = wc.point[d] - x[d];
-      }
-      barycentric(tri.v[0], tri.v[1], tri.v[2], wc.point, c.bary);
-      candidates_.push_back(c);
+      if (superquadric_candidate(mesh, iPart, iTri, c)) candidates_.push_back(c);
     }
   }
+}
+
+bool FixWallGranFacetMerge::superquadric_candidate(TriMesh* mesh, int iPart, int iTri,
+                                                   Candidate& c) const {
+  // The mesh neighbour list holds the particles whose bounding sphere (atom radius) is near a
+  // triangle; a bounding sphere that does not reach the triangle cannot touch it, which spares
+  // the superquadric geometry most candidates.
+  c.particle = iPart;
+  c.triangle = iTri;
+  const double bound = mesh->resolveTriSphereContactBary(
+      iPart, iTri, atom->radius[iPart], x_[iPart], c.delta, c.bary, c.barysign, false);
+  if (bound > 0.0) return false;
+  superquadric::Triangle tri;
+  double node[3], sn[3];
+  for (int k = 0; k < 3; ++k) {
+    mesh->node(iTri, k, node);
+    tri.v[k] = superquadric::Vec3(node[0], node[1], node[2]);
+    tri.edge_active[k] = mesh->edgeActive(iTri, k);
+    tri.corner_active[k] = mesh->cornerActive(iTri, k);
+  }
+  mesh->surfaceNorm(iTri, sn);
+  const superquadric::Vec3 normal(sn[0], sn[1], sn[2]);
+  const superquadric::Vec3 x(x_[iPart][0], x_[iPart][1], x_[iPart][2]);
+  tri.n = (x - tri.v[0]).dot(normal) >= 0.0 ? normal : superquadric::Vec3(-normal);
+  const superquadric::WallContact wc =
+      superquadric::triangle_contact(shape_of(atom, iPart), pose_of(atom, x_[iPart], iPart), tri);
+  if (wc.kind == superquadric::ContactKind::None || !(wc.overlap > 0.0)) return false;
+  c.deltan = -wc.overlap;
+  c.barysign = wc.kind == superquadric::ContactKind::Face ? kFaceContact : 0;
+  for (int d = 0; d < 3; ++d) {
+    c.normal[d] = wc.normal[d];
+    c.r_c[d] = wc.point[d] - x[d];
+  }
+  barycentric(tri.v[0], tri.v[1], tri.v[2], wc.point, c.bary);
+  return true;
 }
 
 void FixWallGranFacetMerge::resolve_particle(int iMesh, const Candidate* first, int n) {

@@ -61,7 +61,7 @@ public:
 
   // fix multirate (docs/fix_multirate.md) takes over this wall's mesh contacts: post_force_mesh
   // then resolves none, and fix multirate calls resolve_particle_contacts per particle and
-  // contact sub-step instead (spheres, facet merging on).
+  // contact sub-step instead (spheres, parcels and superquadrics; facet merging on).
   void delegate_mesh_contacts() { delegated_ = true; }
   bool merges_facets() const { return cos_merge_ <= 1.0; }
   // Local particle ip's contacts with the listed local (owned or ghost) triangles of mesh iMesh,
@@ -112,6 +112,9 @@ private:
   // Sets the per-mesh pointers the contact model reads (the stock loop sets them per mesh).
   void select_mesh(int iMesh);
   void collect_superquadric_candidates(int iMesh);
+  // triangle_contact of superquadric iPart with triangle iTri, after the bounding-sphere test;
+  // true if they overlap and `c` filled.
+  bool superquadric_candidate(LAMMPS_NS::TriMesh* mesh, int iPart, int iTri, Candidate& c) const;
   void resolve_particle(int iMesh, const Candidate* first, int n);
   static void wall_velocity(LAMMPS_NS::TriMesh* mesh, const Candidate& c, double* v_wall);
   void resolve(int iMesh, const Candidate& c, double* history);

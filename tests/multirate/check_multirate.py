@@ -28,8 +28,9 @@ independent integration of the same law in tests/plugins/wear_siem/reference_con
              restart with another N is refused.
   errors     bad input refused with one line naming the keyword or combination: missing wall or
              substeps, unknown wall ID, a wall that is not wall/gran, substeps 0, unknown keyword,
-             fix nve/sphere on the same atoms, pair_style gran, coarsegraining, facet_merge_angle
-             0, the fix defined before gravity, a_max exceeded.
+             fix nve/sphere on the same atoms, pair_style gran, facet_merge_angle 0, the fix
+             defined before gravity, a_max exceeded (parcels and superquadrics:
+             check_multirate_shapes.py).
 """
 import argparse
 import math
@@ -468,16 +469,9 @@ def check_errors(args):
     for label, kw, expected in cases:
         opts = dict(base, **kw)
         script = head() + body(**opts) + "run 10\n"
-        if label == "coarse":
-            script = script.replace("read_data", "coarsegraining 2.0\nread_data")
         proc = run_erodem(args, w, script, expect_fail=True)
         err = last_error(proc)
         check(proc.returncode != 0 and expected in err, f"{label}: {err}")
-    script = head().replace("read_data", "coarsegraining 2.0\nread_data") + body(
-        substeps=5, **base) + "run 10\n"
-    proc = run_erodem(args, w, script, expect_fail=True)
-    err = last_error(proc)
-    check(proc.returncode != 0 and "coarse-grain parcels" in err, f"coarsegraining: {err}")
 
 
 CHECKS = {"single": check_single, "missed": check_missed, "mpi": check_mpi,

@@ -1,0 +1,28 @@
+// The rigid-body rotation step fix multirate gives a superquadric (docs/fix_multirate.md), per
+// particle: the two halves of one velocity-Verlet step of length dt under a torque held over the
+// step, as fix nve/superquadric's default scheme (integration_scheme 1, NO_SQUISH: Miller et al.,
+// J. Chem. Phys. 116, 8649, 2002) takes them in its initial_integrate and final_integrate.
+//
+// Why an adapter: fix nve/superquadric (LIGGGHTS' FixNVEAsphereBase) loops over all atoms of its
+// group, and fix multirate needs one particle at a time (long step or sub-step). This file calls
+// the library's own NO_SQUISH pieces (MathExtraLiggghtsNonspherical::calc_conjqm,
+// no_squish_rotate), so a fixed run at dt_c and the sub-steps take the same rotation. When helper
+// sqint's plain rotation function lands in coupling/superquadric/, these two functions become calls
+// to it; nothing else in fix multirate depends on how the rotation is computed.
+#pragma once
+
+namespace erodem::plugins::multirate_rotation {
+
+// First half at the start of a step of length dt [s]: the angular momentum (world frame) gets half
+// of torque dt, the orientation rotates by the whole step, omega follows. quat is (w, x, y, z),
+// body -> world; inertia the principal moments (body axes).
+// kick = dt force->ftm2v (1 in SI units).
+void first_half(double dt, double kick, const double* torque, const double* inertia, double* quat,
+                double* angmom, double* omega);
+
+// Second half at the end of the step: the other half of torque dt (the torque evaluated at the
+// end-of-step state), omega follows; the orientation is not changed.
+void second_half(double kick, const double* torque, const double* inertia, const double* quat,
+                 double* angmom, double* omega);
+
+}  // namespace erodem::plugins::multirate_rotation
