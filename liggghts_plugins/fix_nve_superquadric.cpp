@@ -7,43 +7,62 @@
 
 #include "atom.h"
 #include "error.h"
+#include "modify.h"
+#include "superquadric/rigid_rotation.h"
 
 namespace erodem::plugins {
 
 namespace {
 
 constexpr const char* kStyle = "fix nve/superquadric";
+constexpr const char* kSplit = "split";
 
-// Checks the keywords before FixNVEAsphereBase parses them (it accepts any number as the scheme).
-int checked_narg(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
+// True for integration_scheme split (given or by default), false for one of the base's 0, 1, 2.
+bool parse_scheme(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
   auto fail = [lmp](const std::string& what) {
     lmp->error->all(FLERR, (std::string(kStyle) + ": " + what).c_str());
   };
-  bool scheme_seen = false;
+  bool scheme_seen = false, split = true;
   for (int iarg = 3; iarg < narg; iarg += 2) {
     if (std::strcmp(arg[iarg], "integration_scheme") != 0)
       fail(std::string("unknown keyword '") + arg[iarg] + "'; valid: integration_scheme");
     if (scheme_seen) fail("keyword 'integration_scheme' given twice");
     scheme_seen = true;
-    if (iarg + 1 >= narg) fail("keyword 'integration_scheme' needs a value; valid: 0, 1, 2");
+    if (iarg + 1 >= narg)
+      fail("keyword 'integration_scheme' needs a value; valid: 0, 1, 2, split");
     const char* value = arg[iarg + 1];
-    if (std::strcmp(value, "0") != 0 && std::strcmp(value, "1") != 0 && std::strcmp(value, "2") != 0)
+    split = std::strcmp(value, kSplit) == 0;
+    if (!split && std::strcmp(value, "0") != 0 && std::strcmp(value, "1") != 0 &&
+        std::strcmp(value, "2") != 0)
       fail(std::string("integration_scheme '") + value + "' invalid; valid: 0 (Richardson), "
-           "1 (symplectic, default), 2 (predictor-corrector)");
+           "1 (NO_SQUISH), 2 (predictor-corrector), split (default)");
   }
-  return narg;
+  return split;
+}
+
+// The base parses integration_scheme as a number: it sees the keyword only for 0, 1, 2.
+int base_narg(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
+  return parse_scheme(lmp, narg, arg) ? 3 : narg;
 }
 
 }  // namespace
 
 FixNveSuperquadric::FixNveSuperquadric(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
-    : FixNVEAsphereBase(lmp, checked_narg(lmp, narg, arg), arg) {}
+    : FixNVEAsphereBase(lmp, base_narg(lmp, narg, arg), arg), split_(parse_scheme(lmp, narg, arg)) {}
 
 void FixNveSuperquadric::init() {
   FixNVEAsphereBase::init();
   if (!atom->superquadric_flag) {
     error->all(FLERR, (std::string(kStyle) + ": needs atom_style superquadric (this run has "
                        "atom_style " + atom->atom_style + ")").c_str());
+  }
+  if (split_) {
+    for (int ifix = 0; ifix < modify->nfix; ++ifix) {
+      if (std::strcmp(modify->fix[ifix]->style, "couple/cfd/force/implicit") == 0)
+        error->all(FLERR, (std::string(kStyle) + ": integration_scheme split does not take the "
+                           "implicit hydrodynamic torque of fix couple/cfd/force/implicit; use "
+                           "integration_scheme 1").c_str());
+    }
   }
   // Every integrated atom needs a mass, principal moments and a unit orientation.
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -57,6 +76,55 @@ void FixNveSuperquadric::init() {
                          "shape and density with `set ... shape A B C blockiness N1 N2 density D`")
                             .c_str());
     }
+  }
+}
+
+// Velocity Verlet: half kicks of v and L (dtf = dt/2 in SI), a whole drift of x and of q.
+void FixNveSuperquadric::initial_integrate(int vflag) {
+  if (!split_) return FixNVEAsphereBase::initial_integrate(vflag);
+  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega;
+  double **angmom = atom->angmom, **torque = atom->torque, **quat = atom->quaternion;
+  double **inertia = atom->inertia, *rmass = atom->rmass;
+  const int* mask = atom->mask;
+  const int nlocal = igroup == atom->firstgroup ? atom->nfirst : atom->nlocal;
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double dtfm = dtf / rmass[i];
+    for (int k = 0; k < 3; ++k) {
+      v[i][k] += dtfm * f[i][k];
+      x[i][k] += dtv * v[i][k];
+      angmom[i][k] += dtf * torque[i][k];
+    }
+    const Eigen::Map<const Eigen::Vector3d> moments(inertia[i]), l(angmom[i]);
+    const Eigen::Quaterniond q = superquadric::free_rotation(
+        moments, Eigen::Quaterniond(quat[i][0], quat[i][1], quat[i][2], quat[i][3]), l, dtv);
+    quat[i][0] = q.w();
+    quat[i][1] = q.x();
+    quat[i][2] = q.y();
+    quat[i][3] = q.z();
+    Eigen::Map<Eigen::Vector3d> w(omega[i]);
+    w = superquadric::angular_velocity(moments, q, l);
+  }
+}
+
+void FixNveSuperquadric::final_integrate() {
+  if (!split_) return FixNVEAsphereBase::final_integrate();
+  double **v = atom->v, **f = atom->f, **omega = atom->omega;
+  double **angmom = atom->angmom, **torque = atom->torque, **quat = atom->quaternion;
+  double **inertia = atom->inertia, *rmass = atom->rmass;
+  const int* mask = atom->mask;
+  const int nlocal = igroup == atom->firstgroup ? atom->nfirst : atom->nlocal;
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double dtfm = dtf / rmass[i];
+    for (int k = 0; k < 3; ++k) {
+      v[i][k] += dtfm * f[i][k];
+      angmom[i][k] += dtf * torque[i][k];
+    }
+    const Eigen::Quaterniond q(quat[i][0], quat[i][1], quat[i][2], quat[i][3]);
+    const Eigen::Map<const Eigen::Vector3d> moments(inertia[i]), l(angmom[i]);
+    Eigen::Map<Eigen::Vector3d> w(omega[i]);
+    w = superquadric::angular_velocity(moments, q, l);
   }
 }
 

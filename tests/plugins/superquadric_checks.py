@@ -14,7 +14,7 @@ with values computed here, independently of erodem's geometry library:
                 read back as L_body / omega_body), the bounding radius (ellipsoid: largest half-axis;
                 cube-like n1 = n2 = n, a = b = c: a 3^(1/2 - 1/n) on the diagonal), and the
                 quaternion of `quat X Y Z ANGLE` = (cos(ANGLE/2), sin(ANGLE/2) axis).
-  top           torque-free symmetric top (prolate spheroid, I1 = I2 != I3), schemes 0, 1 and 2: in
+  top           torque-free symmetric top (prolate spheroid, I1 = I2 != I3), schemes split, 0, 1, 2: in
                 the body frame (omega1, omega2) turns at (I3 - I1) omega3 / I1 (Goldstein, Classical
                 Mechanics, 3rd ed., sec. 5.6), omega3 and the space-frame angular momentum stay.
   flip          asymmetric ellipsoid spun near its intermediate axis (Dzhanibekov effect): body-frame
@@ -175,7 +175,7 @@ def spin_script(name, shape, blockiness, rho, omega, dt, steps, every, scheme=No
     lines.append("set atom 1 omegax %r omegay %r omegaz %r" % tuple(omega))
     lines += ["timestep %r" % dt,
               "fix integr all nve/superquadric" + ("" if scheme is None else
-                                                   " integration_scheme %d" % scheme) + fix_extra]
+                                                   " integration_scheme %s" % scheme) + fix_extra]
     lines += dump_lines(every, name) + ["run %d" % steps]
     return "\n".join(lines) + "\n"
 
@@ -261,8 +261,8 @@ def check_top(args, tmp):
     inertia = sq_inertia(a, a, c, 2, 2, rho)
     rate = (inertia[2] - inertia[0]) * w3 / inertia[0]   # body-frame precession, rad/s (< 0 here)
     dt, steps, every = 2e-6, 20000, 100       # |omega| dt = 4e-4; about 3.5 precession turns
-    for scheme in (0, 1, 2):
-        name = "top%d" % scheme
+    for scheme in ("split", 0, 1, 2):
+        name = "top%s" % scheme
         run_input(args.erodem, args, tmp, spin_script(name, (a, a, c), (2, 2), rho, (wt, 0.0, w3),
                                                       dt, steps, every, scheme), name)
         frames = read_dump(os.path.join(tmp, "dump." + name))
@@ -274,12 +274,12 @@ def check_top(args, tmp):
         l_drift = np.max(np.abs(l_space - l_space[0])) / np.linalg.norm(l_space[0])
         w3_drift = np.max(np.abs(wb[:, 2] / w3 - 1))
         err = abs(fitted / rate - 1)
-        # Schemes 0 and 1 keep |L| to round-off; the predictor-corrector 2 to ~1e-8 here.
+        # Schemes split, 0 and 1 keep |L| to round-off; the predictor-corrector 2 to ~1e-8 here.
         if err > 1e-6 or l_drift > (1e-7 if scheme == 2 else 1e-10) or w3_drift > 1e-8:
-            sys.exit("FAIL top scheme %d: precession %.6f rad/s vs (I3-I1) w3/I1 = %.6f (rel %.1e), "
+            sys.exit("FAIL top scheme %s: precession %.6f rad/s vs (I3-I1) w3/I1 = %.6f (rel %.1e), "
                      "L drift %.1e, omega3 drift %.1e" % (scheme, fitted, rate, err, l_drift,
                                                           w3_drift))
-        print("OK top scheme %d: precession %.6f rad/s vs (I3-I1) w3/I1 = %.6f (rel %.1e); "
+        print("OK top scheme %s: precession %.6f rad/s vs (I3-I1) w3/I1 = %.6f (rel %.1e); "
               "L drift %.1e, omega3 drift %.1e" % (scheme, fitted, rate, err, l_drift, w3_drift))
 
 
