@@ -36,7 +36,7 @@ constexpr double kSphereInertia = 0.4;  // I = 0.4 m r^2 (solid sphere), as fix 
 // most about its approach speed again (the contact is dissipative). A particle not in contact
 // moves at most its free-flight reach until a contact begins and no faster after it.
 constexpr double kReachInContact = 2.0;
-// Largest rotation [rad] of one NO_SQUISH step within a superquadric's long step: the scheme's
+// Largest rotation [rad] of one rotation step within a superquadric's long step: the splitting's
 // orientation error per step grows as the cube of the angle (about 1e-5 relative at 0.05 rad,
 // where a fixed run at dt_c is for a particle spinning at 0.05 / dt_c).
 constexpr double kMaxLongStepAngle = 0.05;
@@ -281,7 +281,7 @@ bool FixMultirate::contact_possible(int i, double a_abs) const {
 
 void FixMultirate::long_step(int i) {
   // Velocity Verlet under the held force: exact for a constant force. Superquadrics rotate by
-  // one NO_SQUISH step of Dt under the held torque (multirate_rotation.h), as fix
+  // one splitting step of Dt under the held torque (multirate_rotation.h), as fix
   // nve/superquadric would at timestep Dt; the bound needs no orientation (bounding sphere).
   const double dtf = 0.5 * dt_ * force->ftm2v;
   const double dtfm = dtf / atom->rmass[i];
@@ -293,7 +293,7 @@ void FixMultirate::long_step(int i) {
     v[d] += dtfm * f[d];
   }
   if (superquadric_) {
-    // The rotation in M NO_SQUISH steps of Dt/M, each turning the body by at most
+    // The rotation in M splitting steps of Dt/M, each turning the body by at most
     // kMaxLongStepAngle (a fast-spinning body would otherwise turn by radians in one step; the
     // centre's path and the bound do not depend on it). M <= N while |omega| dt_c stays below
     // that angle, i.e. never more rotation steps than the fixed path takes.
@@ -445,7 +445,7 @@ void FixMultirate::post_run() {
   if (superquadric_) {
     const size_t used = std::strlen(line);
     std::snprintf(line + used, sizeof line - used,
-                  "fix multirate %s: superquadric rotation in the long steps: %.0f NO_SQUISH "
+                  "fix multirate %s: superquadric rotation in the long steps: %.0f rotation "
                   "steps (%.4g per long step; at most %g rad each)\n",
                   id, all[3], all[0] > 0 ? all[3] / all[0] : 0.0, kMaxLongStepAngle);
   }

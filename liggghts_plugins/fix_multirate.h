@@ -1,6 +1,9 @@
 // `fix ID group multirate wall WALLID substeps N [a_max A]`: multirate time integration of
-// spheres (docs/fix_multirate.md, docs/multirate.md). It replaces `fix nve/sphere` and takes over
-// the mesh contacts of the named `fix wall/gran`.
+// spheres, coarse-grain parcels and superquadrics (docs/fix_multirate.md, docs/multirate.md). It
+// replaces `fix nve/sphere` (`fix nve/superquadric`) and takes over the mesh contacts of the named
+// `fix wall/gran`. Parcels: radius and mass are the parcel's, the contact law LIGGGHTS' registry's.
+// Superquadrics: the bound on the bounding sphere (atom radius), the rotation per particle by
+// multirate_rotation.h, the wall contacts through the wall fix's superquadric candidate path.
 //
 // The LIGGGHTS `timestep` Dt is the free-flight step. Each step, in post_force (after gravity and
 // fix cfd/frozen have put this step's forces on the particles at the start-of-step state, which
@@ -99,7 +102,7 @@ private:
   double substepped_ = 0;        // particle-steps resolved by sub-stepping
   double contact_substeps_ = 0;  // sub-steps taken (substepped_ x N)
   double forced_rebuilds_ = 0;
-  double rotation_steps_ = 0;    // superquadrics: NO_SQUISH steps taken within long steps
+  double rotation_steps_ = 0;    // superquadrics: rotation steps taken within long steps
 };
 
 } // namespace erodem::plugins

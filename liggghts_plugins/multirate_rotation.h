@@ -1,14 +1,12 @@
 // The rigid-body rotation step fix multirate gives a superquadric (docs/fix_multirate.md), per
 // particle: the two halves of one velocity-Verlet step of length dt under a torque held over the
-// step, as fix nve/superquadric's default scheme (integration_scheme 1, NO_SQUISH: Miller et al.,
-// J. Chem. Phys. 116, 8649, 2002) takes them in its initial_integrate and final_integrate.
+// step, as fix nve/superquadric's default scheme (`integration_scheme split`, the splitting
+// rotation of coupling/superquadric/rigid_rotation.h) takes them in its initial_integrate and
+// final_integrate.
 //
-// Why an adapter: fix nve/superquadric (LIGGGHTS' FixNVEAsphereBase) loops over all atoms of its
-// group, and fix multirate needs one particle at a time (long step or sub-step). This file calls
-// the library's own NO_SQUISH pieces (MathExtraLiggghtsNonspherical::calc_conjqm,
-// no_squish_rotate), so a fixed run at dt_c and the sub-steps take the same rotation. When helper
-// sqint's plain rotation function lands in coupling/superquadric/, these two functions become calls
-// to it; nothing else in fix multirate depends on how the rotation is computed.
+// Why an adapter: fix nve/superquadric loops over all atoms of its group, and fix multirate needs
+// one particle at a time (long step or sub-step) on LIGGGHTS' per-atom arrays. Should fix
+// nve/superquadric's default change, only this file follows it.
 #pragma once
 
 namespace erodem::plugins::multirate_rotation {

@@ -23,16 +23,16 @@ tests/plugins/superquadric_wall_checks.py for ellipsoids: neither uses erodem's 
                   clears the wall, then long steps: rebound velocity and angular momentum (both
                   exactly conserved in the free flight that follows), E_shear and impacts equal to
                   the fixed path within 1e-6; omega and the orientation within 1e-4 (the long
-                  steps rotate the body by NO_SQUISH steps of up to Dt where the fixed path takes
-                  N: measured 1e-7 - 2.4e-6); v, omega against the independent rigid-body
+                  steps rotate the body by splitting steps of up to Dt where the fixed path takes
+                  N: measured up to 1.8e-7); v, omega against the independent rigid-body
                   integration within the tolerance of superquadric_wall_checks.py (2e-3 of |v0|,
                   5e-3 of omega), E_shear within 2 % (measured 0 - 1.1 %: the rocking second
                   impact doubles the discretisation's 0.5 % of the single impact).
   ellipsoid_box   30 ellipsoids of random orientation and spin on random paths in the box (3 ms):
                   41 impacts, the same per triangle as the fixed path; total E_shear within 1e-3
-                  (measured 4.4e-4), per triangle within 5e-2 (measured 1.5e-2: the long steps'
-                  free rotation changes the orientation at the next impact by 1e-7 - 1e-5, and
-                  an ellipsoid's impact depends sharply on it).
+                  (measured 2.7e-5), per triangle within 1e-2 (measured 9.1e-4: the long steps'
+                  free rotation changes the orientation at the next impact slightly, and an
+                  ellipsoid's impact depends sharply on it).
 """
 import argparse
 import math
@@ -331,9 +331,9 @@ def check_ellipsoid_box(args):
     check(abs(e_m - e_f) < 1e-3 * e_f, f"ellipsoid box: total E_shear fixed {e_f:.6e}, "
           f"multirate {e_m:.6e} J (1e-3)")
     worst = max(abs(em[t][0] - ef[t][0]) / max(ef[t][0], 1e-18) for t in ef if ef[t][0] > 0)
-    check(worst < 5e-2, f"ellipsoid box: E_shear per triangle, largest relative difference "
-          f"{worst:.2e} (5e-2)")
-    rotations = [l for l in open(os.path.join(wm, "log.multirate")) if "NO_SQUISH" in l]
+    check(worst < 1e-2, f"ellipsoid box: E_shear per triangle, largest relative difference "
+          f"{worst:.2e} (1e-2)")
+    rotations = [l for l in open(os.path.join(wm, "log.multirate")) if "rotation in the long steps" in l]
     print("     " + (rotations[0].strip() if rotations else "(no rotation line)"))
     check(len(b["id"]) == len(a["id"]) == 30, f"ellipsoid box: {len(b['id'])} of 30 ellipsoids")
     long_, sub, fixed_ps, taken = multirate_counts_in(wm, "multirate")
