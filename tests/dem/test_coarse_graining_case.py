@@ -113,6 +113,23 @@ class CoarseGrainingScript(unittest.TestCase):
         self.assertEqual(len({r["mass_flow_kg_s"] for r in s["runs"]}), 1)
         self.assertEqual([sw["runs"][0] for sw in s["sweeps"]], ["d150_u30.48"] * 2)
 
+    def test_equal_impacts_windows_grow_as_alpha_cubed(self):
+        """Profile equal-impacts: the same kg/s is alpha^3 fewer parcels per second, so the
+        window is 0.1 s x alpha^3 (0.1, 0.8, 2.7 s); fill, output interval and feed are the quick
+        profile's, and the alpha = 1 run is the quick profile's run (the same case values)."""
+        here = os.path.dirname(os.path.abspath(__file__))
+        path = os.path.join(here, "..", "..", "cases", "ubend", "coarse_graining.toml")
+        quick, equal = study.expand(path, "quick"), study.expand(path, "equal-impacts")
+        want = {1.0: 0.1, 2.0: 0.8, 3.0: 2.7}
+        q = {r["name"]: r for r in quick["runs"]}
+        self.assertEqual([r["name"] for r in equal["runs"]], list(q))
+        for r in equal["runs"]:
+            self.assertEqual(r["wear_time_s"], want[r["coarse_graining"]], r["name"])
+            for k in ("fill_time_s", "mass_flow_kg_s", "cg_friction"):
+                self.assertEqual(r[k], q[r["name"]][k], (r["name"], k))
+            self.assertIn("dem.output_interval=0.01", r["sets"])
+        self.assertEqual(quick["runs"][0]["sets"], equal["runs"][0]["sets"])
+
     def test_bad_alpha_named(self):
         for text in ("particles.coarse_graining=0.5", "dem.cg_friction=2"):
             with self.assertRaises(params.CaseError) as e:

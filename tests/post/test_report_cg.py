@@ -23,6 +23,8 @@ Synthetic study (report_fixtures' case layout, 3-deg bins, 4 sub-windows of +-3 
     particle-step ratio 27 x 3 = 81 = alpha^4.
 Finding 5: with the fsqrt rule's alpha-3 run 15 % low in zone 2 and the unchanged rule equal,
 "supported", the unchanged rule named as reproducing alpha = 1.
+Basis: windows 27x alpha 1's at alpha 3 (the equal-impacts profile's alpha^3) are "equal impact
+counts", equal windows "equal simulated time"; the report and finding 5 name it.
 """
 
 import json
@@ -61,18 +63,24 @@ def write_noisy(case_dir, zones, sigma, seed, scale=1.0):
                           W, t0=rf.T0, t1=rf.T0 + (k + 1) * rf.DT, rho=rf.RHO)
 
 
-def build(root, variants):
-    """variants: {(alpha, rule): zones or ("noisy", sigma, seed)}; alpha 1 is one run."""
+def build(root, variants, window_power=0):
+    """variants: {(alpha, rule): zones or ("noisy", sigma, seed)}; alpha 1 is one run.
+    window_power p: a run's sub-windows (hence its window) are alpha^p times alpha 1's."""
     runs, sweeps = [], {0: [], 1: []}
     for (alpha, rule), z in variants.items():
         name = "d150_u30.48" + (f"_cg{alpha:g}" + ("_fsqrt" if rule else "") if alpha > 1 else "")
         elapsed, peak = TIMES[alpha]
         case = os.path.join(root, "runs", name)
         dt = alpha * 1e-6
-        rf.write_case(case, z if isinstance(z, list) else ZONES, scale=2.0, elapsed=elapsed,
-                      steps=int(round(0.1 / dt)), dt=dt, ranks=2, inflight=(peak, peak))
-        if not isinstance(z, list):
-            write_noisy(case, ZONES, z[1], z[2], scale=2.0)
+        sub = rf.DT
+        try:
+            rf.DT = sub * alpha ** window_power
+            rf.write_case(case, z if isinstance(z, list) else ZONES, scale=2.0, elapsed=elapsed,
+                          steps=int(round(0.1 / dt)), dt=dt, ranks=2, inflight=(peak, peak))
+            if not isinstance(z, list):
+                write_noisy(case, ZONES, z[1], z[2], scale=2.0)
+        finally:
+            rf.DT = sub
         runs.append({"name": name, "d": 150e-6, "u": 30.48, "mass_flow": NOMINAL / 2.0,
                      "alpha": alpha, "rule": rule})
         for r in ((0, 1) if alpha == 1.0 else (rule,)):
@@ -172,6 +180,12 @@ class CgStudy(unittest.TestCase):
                     [0.97, 1.03, 0.97, 1.03]), delta=2e-3)
             self.assertEqual(c.bins.flagged, [])
 
+    def test_equal_windows_are_equal_time(self):
+        for cs in self.comps.values():
+            for c in cs:
+                self.assertEqual(c.basis, cg.EQUAL_TIME, c.rd.run.name)
+        self.assertIn("at **equal simulated time**", self.md)
+
     def test_fifteen_percent_low_in_zone2_fails(self):
         c = self.comp(1, 3.0)
         self.assertEqual(c.status, "differs")
@@ -215,6 +229,37 @@ class CgStudy(unittest.TestCase):
         self.assertEqual(sorted(set(t16["alpha"])), [1.0, 2.0, 3.0])
         self.assertIn("## Coarse graining: parcels against the originals", self.md)
         self.assertIn("F5, coarse-graining sweeps", self.md)
+
+
+class Basis(unittest.TestCase):
+    """The comparison's basis from the windows: alpha^3 x alpha 1's window is equal impact
+    counts (alpha^3 fewer parcels per second at the same kg/s), the same window equal time."""
+
+    def test_by_hand(self):
+        self.assertEqual(cg.basis(3.0, 2.7, 0.1), cg.EQUAL_IMPACTS)
+        self.assertEqual(cg.basis(2.0, 0.8, 0.1), cg.EQUAL_IMPACTS)
+        self.assertEqual(cg.basis(3.0, 0.1, 0.1), cg.EQUAL_TIME)
+        self.assertEqual(cg.basis(2.0, 0.4, 0.1), "window 4x alpha 1's (alpha^3 = 8)")
+        self.assertEqual(cg.basis(3.0, 2.7, math.nan), "unknown windows")
+
+    def test_study_windows_are_read(self):
+        """The synthetic study's sub-windows 27x longer at alpha 3: compared at equal impact
+        counts, and the report and finding 5 say so; equal windows (CgStudy): equal time."""
+        from erodem.post.report_run import load_run
+        from erodem.post.report_study import load_study
+        with tempfile.TemporaryDirectory() as root:
+            build(root, {(1.0, 0): ZONES, (3.0, 0): ZONES}, window_power=3)
+            study = load_study(root)
+            data = {n: load_run(r) for n, r in study.runs.items()}
+            c = cg.comparisons(study, data)[0][0]
+            self.assertAlmostEqual(c.rd.window_s, 27 * rf.N_SUB * rf.DT, delta=1e-9)
+            self.assertEqual(c.basis, cg.EQUAL_IMPACTS)
+            self.assertEqual(c.status, "equivalent", [r.text() for r in c.ratios])
+            v = cg.finding5(study, data)
+            self.assertIn("f_s unchanged: reproduces alpha = 1 (compared at equal impact counts)",
+                          v.reasons)
+            text = "\n".join(cg.cg_section_lines(study, data, lambda x, f: format(x, f)))
+            self.assertIn("at **equal impact counts**", text)
 
 
 class NotDecided(unittest.TestCase):

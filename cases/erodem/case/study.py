@@ -19,6 +19,13 @@ the full feed tests that proportionality (docs/study.md).
 Fill. A profile's `fill_gas_transits` k makes every run's fill at least k x pipe length / gas
 velocity: the particles' transit scales with 1 / gas velocity, so one fill time for all
 velocities is either too short at the lowest or wasted at the highest.
+
+Window. A profile's `wear_time_alpha_power` p makes every run's wear window the profile's
+times alpha^p, alpha = particles.coarse_graining (the output interval, hence the fill, stays the
+profile's: alpha^p more sub-windows of the same length). At the same kg/s a parcel run feeds
+alpha^3 fewer parcels per second, so p = 3 gives every alpha about the same raw impact count
+(issue 11 compares coarse graining at equal impact counts: cases/ubend/coarse_graining.toml,
+profile equal-impacts).
 """
 import json
 import math
@@ -34,7 +41,8 @@ from . import study_resources
 # the study's last step (erodem.post): the sweep report (findings 1-3, figures) or, for a
 # validation case, the penetration per mass of sand against bend angle
 REPORTS = ("erodem-report", "erodem-penetration")
-PROFILE_KEYS = {"particle_rate", "fill_gas_transits"}    # profile entries that are not case keys
+# profile entries that are not case keys
+PROFILE_KEYS = {"particle_rate", "fill_gas_transits", "wear_time_alpha_power"}
 # short run-name tags of the keys studies vary (others get the key's last part)
 TAGS = {"particles.diameter": ("d", 1e6), "gas.velocity": ("u", 1.0),
         "geometry.r_over_d": ("rd", 1.0), "particles.mass_flow": ("mf", 1e6),
@@ -134,12 +142,18 @@ def expand(path, profile, tasks=None):
         sets = {**base, **{k: v for k, v in prof.items() if k not in PROFILE_KEYS}, **sets}
         rate = sets.pop("particle_rate", prof.get("particle_rate", 0.0))
         transits = sets.pop("fill_gas_transits", prof.get("fill_gas_transits", 0.0))
+        power = float(sets.pop("wear_time_alpha_power", prof.get("wear_time_alpha_power", 0.0)))
         values = _case_values(tvals, sets, path, name or "run")
         if transits and transits > 0:
             # the fill must outlast the particles' transit, which scales with 1 / gas velocity:
             # at least `transits` times the pipe length over the gas velocity
             values["dem.fill_time"] = max(values["dem.fill_time"],
                                           transits * pipe_length(values) / values["gas.velocity"])
+        if power:
+            # equal impact counts: alpha^3 fewer parcels per second need alpha^3 the window
+            scale = values["particles.coarse_graining"] ** power
+            # 12 digits: 0.1 x 27 is 2.7, not 2.7000000000000002
+            values["dem.wear_time"] = float(f"{values['dem.wear_time'] * scale:.12g}")
         if values["particles.coarse_graining"] == 1.0:
             values["dem.cg_friction"] = 0   # no parcels, no friction rule: one run for both
         # the cap counts the originals' mass: every coarse-graining ratio runs the same kg/s

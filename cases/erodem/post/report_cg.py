@@ -18,10 +18,15 @@ pass a coarse run more easily the noisier it is. So:
      the batch means, must have its (1 - 2 LEVEL) confidence interval inside 1 +- MARGIN. Every
      one of the six must pass (intersection-union: no multiplicity correction is needed). The
      coarse run's own, larger s.e. widens its interval: too few impacts can only make the
-     comparison undecided, never equivalent. The runs are compared at equal simulated time
-     (the study's window); the report gives the raw impact counts, their weighted counts
-     (x alpha^3, equal in expectation) and the window at which the coarse run would reach the
-     alpha = 1 run's raw impact count (alpha^3 x the window), i.e. at equal impact counts.
+     comparison undecided, never equivalent. The rule's basis is read from the runs' windows
+     (`basis`): "equal impact counts" when the coarse run's window is alpha^3 times the alpha = 1
+     run's (the profile's `wear_time_alpha_power = 3`, e.g. cases/ubend/coarse_graining.toml's
+     equal-impacts: the same kg/s is alpha^3 fewer parcels per second, so the raw impact counts
+     agree in expectation and so do the two runs' s.e.), "equal simulated time" when the windows
+     are equal (the quick profile: the coarse run has alpha^3 fewer impacts and can then only be
+     undecided where the alpha = 1 run would be decided). The report states the basis of every
+     comparison, the raw impact counts, their weighted counts (x alpha^3) and the window at
+     which the coarse run would reach the alpha = 1 run's raw impact count.
   2. No bin of the extrados curve may differ: per bin the t test of the difference with Welch
      degrees of freedom, Holm's step-down correction over the bins with wear in both runs
      (family-wise error LEVEL), so that over ~30 bins one bin beyond 2 s.e. by chance does not
@@ -196,6 +201,26 @@ class Comparison:
     bins: BinTest
     status: str              # equivalent / differs / undecided
     window_for_equal_impacts_s: float = math.nan
+    basis: str = ""          # equal impact counts / equal simulated time / windows ...
+
+
+EQUAL_IMPACTS = "equal impact counts"
+EQUAL_TIME = "equal simulated time"
+WINDOW_TOL = 0.02     # relative: the dem stage rounds a window to whole output intervals
+
+
+def basis(alpha, window_s, ref_window_s, tol=WINDOW_TOL):
+    """What the comparison of a coarse run (window_s) with the alpha = 1 run (ref_window_s) holds
+    equal: EQUAL_IMPACTS if window_s / ref_window_s = alpha^3 (expected raw impact counts equal:
+    alpha^3 fewer parcels per second at the same kg/s), EQUAL_TIME if it is 1, else the ratio."""
+    if not (math.isfinite(window_s) and math.isfinite(ref_window_s) and ref_window_s > 0):
+        return "unknown windows"
+    q = window_s / ref_window_s
+    if abs(q / alpha ** 3 - 1.0) <= tol:
+        return EQUAL_IMPACTS
+    if abs(q - 1.0) <= tol:
+        return EQUAL_TIME
+    return f"window {q:.3g}x alpha 1's (alpha^3 = {alpha ** 3:g})"
 
 
 def _dof(rd):
@@ -224,7 +249,8 @@ def compare_run(rd, alpha, ref):
         status = "undecided"
     need = (rd.window_s * ref.impacts / rd.impacts
             if rd.impacts and rd.impacts > 0 and math.isfinite(ref.impacts) else math.nan)
-    return Comparison(rd, alpha, ratios, bins, status, need)
+    return Comparison(rd, alpha, ratios, bins, status, need,
+                      basis(alpha, rd.window_s, ref.window_s))
 
 
 # --- the study's coarse-graining runs ---------------------------------------------------------
@@ -309,12 +335,14 @@ def finding5(study, data):
                     + (": " + ", ".join(f"{x:.1f}" for x in c.bins.flagged) + " deg"
                        if c.bins.flagged else ""))
             reasons.append(f"{RULES.get(rule, rule)}, alpha {c.alpha:g} ({c.rd.run.name}): "
-                           f"{c.status}; ratios to alpha 1 [90 % CI]: "
+                           f"{c.status} at {c.basis} (window {c.rd.window_s:.3g} s vs "
+                           f"{_ref(sw[rule]).window_s:.3g} s); ratios to alpha 1 [90 % CI]: "
                            + "; ".join(r.text() for r in c.ratios) + f"; {bins}; impacts "
                            f"{c.rd.impacts:.0f} (x alpha^3 = {c.rd.impacts * c.alpha ** 3:.0f}) "
                            f"vs {_ref(sw[rule]).impacts:.0f}; equal raw impact counts need "
                            f"{c.window_for_equal_impacts_s:.3g} s of window")
-        reasons.append(f"{RULES.get(rule, rule)}: {st} alpha = 1")
+        reasons.append(f"{RULES.get(rule, rule)}: {st} alpha = 1 (compared at "
+                       + ", ".join(sorted({c.basis for c in cs})) + ")")
     ok = [RULES.get(r, r) for r, s in sorted(rule_status.items()) if s == "reproduces"]
     reasons.append("friction rule reproducing alpha = 1: " + (", ".join(ok) if ok else "none"))
     # speed-up at the largest alpha, per rule (the rules differ only in the friction coefficient,
@@ -447,30 +475,36 @@ def cg_section_lines(study, data, fmt):
     sw, missing = cg_sweeps(study, data)
     if sw is None:
         return []
+    comps = comparisons(study, data)
+    bases = sorted({c.basis for cs in comps.values() for c in cs}) or ["-"]
     L = ["## Coarse graining: parcels against the originals", "",
-         "Each coarse run is compared with the alpha = 1 run of the same study at equal "
-         "simulated time (the study's window), by a rule that does not favour the noisier "
-         "coarse runs: per zone the ratio coarse / alpha 1 of the zone peak and of the zone "
-         f"mean must have its {100 * (1 - 2 * LEVEL):.0f} % confidence interval (delta-method "
-         f"s.e., Welch t) inside 1 ± {MARGIN:g} (equivalence, TOST), and no bin of the "
-         f"extrados curve may differ after Holm's correction over the bins (family-wise "
-         f"{LEVEL:g}). A run with too few impacts gets wide intervals: undecided, not "
-         "equivalent. Equal raw impact counts would need alpha^3 times the window (column "
-         "below). Rules: docs/report.md.", ""]
+         "Each coarse run is compared with the alpha = 1 run of the same study at "
+         f"**{', '.join(bases)}** (from the runs' windows: equal impact counts when a coarse "
+         "run's window is alpha^3 times alpha 1's, column 'basis'), by a rule that does not "
+         "favour the noisier coarse runs: per zone the ratio coarse / alpha 1 of the zone "
+         f"peak and of the zone mean must have its {100 * (1 - 2 * LEVEL):.0f} % confidence "
+         f"interval (delta-method s.e., Welch t) inside 1 ± {MARGIN:g} (equivalence, TOST), "
+         "and no bin of the extrados curve may differ after Holm's correction over the "
+         f"bins (family-wise {LEVEL:g}). A run with too few impacts gets wide intervals: undecided, not "
+         "equivalent. At equal simulated time a coarse run has alpha^3 fewer raw impacts "
+         "(column 'window for equal impacts'). Rules: docs/report.md.", ""]
     if missing:
         L += [f"Missing runs (no wear data): {', '.join(missing)}.", ""]
-    L += ["| run | friction | alpha | status | zone 1 peak, mean ratio | zone 2 peak, mean "
-          "ratio | zone 3 peak, mean ratio | bins differing (Holm) | impacts (x alpha^3) | "
-          "window for equal impacts (s) | core-s per sim. s | speed-up (sim. s, run) |",
-          "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for rule, cs in sorted(comparisons(study, data).items()):
+    L += ["| run | friction | alpha | status | basis | zone 1 peak, mean ratio | "
+          "zone 2 peak, mean ratio | zone 3 peak, mean ratio | bins differing (Holm) | "
+          "impacts (x alpha^3) | window for equal impacts (s) | core-s per sim. s | "
+          "speed-up (sim. s, run) |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for rule, cs in sorted(comps.items()):
         ref = _ref(sw[rule])
-        L.append(f"| {ref.run.name} | - | 1 | reference | 1 | 1 | 1 | - | "
+        L.append(f"| {ref.run.name} | - | 1 | reference | window {fmt(ref.window_s, '.3g')} s "
+                 "| 1 | 1 | 1 | - | "
                  f"{fmt(ref.impacts, '.0f')} | - | {fmt(per_simulated_s(ref), '.3g')} | 1 |")
         for c in cs:
             zr = [f"{r.ratio:.3f} [{r.lo:.2f}, {r.hi:.2f}]" for r in c.ratios]
             s_sim, s_run, _ = speedups(ref, c.rd)
             L.append(f"| {c.rd.run.name} | {RULES.get(rule, rule)} | {c.alpha:g} | {c.status} | "
+                     f"{c.basis} | "
                      + " | ".join(f"{zr[2 * k]}, {zr[2 * k + 1]}" for k in range(3))
                      + f" | {len(c.bins.flagged)} / {c.bins.n_bins} | "
                      f"{fmt(c.rd.impacts, '.0f')} ({fmt(c.rd.impacts * c.alpha ** 3, '.0f')}) | "
