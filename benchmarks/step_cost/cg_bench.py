@@ -3,7 +3,8 @@
 simulated second and per impact at alpha = 1, 2, 3 for the same mass flow on the same machine,
 one run after the other, with the ratios to alpha = 1.
 
-  cg_bench.py GAS_CASE WORK_DIR [--alphas 1 2 3] [--np N] [--fill T] [--wear T] [--erodem PATH]
+  cg_bench.py GAS_CASE WORK_DIR [--alphas 1 2 3] [--np N] [--fill T] [--wear T] [--set K=V]...
+              [--erodem PATH]
 
 GAS_CASE: a solved U-bend (erodem-case run --until export; only read); each alpha gets a case in
 WORK_DIR/alphaA with the gas case's geometry/gas/mesh/cfd, linked to its field.h5, the template's
@@ -21,6 +22,7 @@ import json
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -73,7 +75,7 @@ def cpu_seconds(pids, name="erodem"):
     return total
 
 
-def make_case(gas, case_dir, alpha, fill, wear):
+def make_case(gas, case_dir, alpha, fill, wear, extra=()):
     with open(os.path.join(gas, "case.toml"), "rb") as f:
         c = tomllib.load(f)
     sets = []
@@ -85,13 +87,37 @@ def make_case(gas, case_dir, alpha, fill, wear):
     sets += ["--set", f"particles.coarse_graining={alpha}", "--set", f"dem.fill_time={fill}",
              "--set", f"dem.wear_time={wear}", "--set", f"dem.output_interval={out}",
              "--set", f"dem.thermo_interval={out}", "--set", "dem.restart_interval=1.0"]
+    for kv in extra:
+        sets += ["--set", kv]
     tool = os.path.join(TOP, "build", "bin", "erodem-case")
     subprocess.run([tool, "new", "ubend", case_dir, "--force"] + sets, check=True,
                    stdout=subprocess.DEVNULL)
     subprocess.run([tool, "link-gas", gas, case_dir], check=True, stdout=subprocess.DEVNULL)
 
 
-def write_script(case_dir):
+# the values a reused restart file must share with the bench case (everything the fill depends on)
+FILL_KEYS = ("geometry.", "gas.", "mesh.", "cfd.", "particles.", "dem.kn", "dem.kt",
+             "dem.restitution", "dem.friction", "dem.cg_friction", "dem.steps_per_contact",
+             "dem.fill_time", "dem.skin", "dem.gas", "dem.gas_every", "dem.stepping",
+             "dem.dispersion", "dem.dispersion_time", "dem.free_flight_step", "dem.seed")
+
+
+def reuse_restart(case_dir, run_dir, fill):
+    """Copies RUN_DIR's restart file of step `fill` (the end of the fill) into the bench case,
+    after checking that RUN_DIR is the same case up to the fill; the bench then resumes there."""
+    mine = load_case(os.path.join(case_dir, "case.toml"))
+    theirs = load_case(os.path.join(run_dir, "case.toml"))
+    differ = [k for k in mine if k.startswith(FILL_KEYS) and mine[k] != theirs.get(k)]
+    if differ:
+        sys.exit(f"cg_bench.py: {run_dir} is not this bench case up to the fill: "
+                 + ", ".join(f"{k} {theirs.get(k)!r} there, {mine[k]!r} here" for k in differ))
+    src = os.path.join(run_dir, "dem", "restart", dem_script.restart_name(fill))
+    if not os.path.isfile(src):
+        sys.exit(f"cg_bench.py: {src} not found (a restart file at the fill's end, step {fill})")
+    shutil.copy(src, os.path.join(case_dir, "dem", "restart"))
+
+
+def write_script(case_dir, restart_from=None):
     v = load_case(os.path.join(case_dir, "case.toml"))
     geo = os.path.join(case_dir, "geometry")
     stls = [os.path.join(geo, f"{s}.stl") for s in ("wall", "inlet", "outlet")]
@@ -100,9 +126,16 @@ def write_script(case_dir):
     os.makedirs(os.path.join(dem, "restart"), exist_ok=True)
     with open(os.path.join(dem, dem_script.BOX_FACES_STL), "w") as f:
         f.write(dem_script.box_faces_stl(v, bounds))
-    script = dem_script.build(v, read_bend_json(os.path.join(geo, "bend.json")), bounds)
     c = dem_script.contact_settings(v)
     s = dem_script.run_steps(v, c["dt"])
+    resume = None
+    if restart_from:
+        shutil.rmtree(os.path.join(dem, "restart"))
+        os.makedirs(os.path.join(dem, "restart"))
+        reuse_restart(case_dir, restart_from, s["fill_steps"])
+        resume = s["fill_steps"]
+    script = dem_script.build(v, read_bend_json(os.path.join(geo, "bend.json")), bounds,
+                              resume_step=resume)
     # a thermo line (the CPU reading) exactly at the end of the fill: every output interval
     script, n = re.subn(r"^thermo \d+$", f"thermo {s['out_every']}", script, flags=re.M)
     if n != 1:
@@ -152,20 +185,36 @@ def main():
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--fill", type=float, default=0.045)
     ap.add_argument("--wear", type=float, default=0.01)
+    ap.add_argument("--restart-from", action="append", default=[], metavar="ALPHA=RUN_DIR",
+                    help="start alpha's run from RUN_DIR's restart file at the fill's end (a run "
+                         "of the same case up to the fill, e.g. a study's) instead of filling")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="an erodem-case value for every alpha (e.g. dem.skin=0.001)")
     ap.add_argument("--erodem", default=os.environ.get("ERODEM", os.path.join(TOP, "build", "bin", "erodem")))
     a = ap.parse_args()
+    restart_from = {}
+    for item in a.restart_from:
+        alpha, _, path = item.partition("=")
+        if not path or not os.path.isdir(path):
+            sys.exit(f"cg_bench.py: --restart-from '{item}': expected ALPHA=RUN_DIR, an existing "
+                     "run directory")
+        restart_from[float(alpha)] = os.path.abspath(path)
     gas = os.path.abspath(a.gas)
     if not os.path.isfile(os.path.join(gas, "field.h5")):
         sys.exit(f"cg_bench.py: {gas}/field.h5 not found (need a solved case)")
     print(f"machine      {os.cpu_count()} cores; load average {open('/proc/loadavg').read().split()[:3]} (start)")
     print(f"erodem       {a.erodem}; {a.np} rank(s); stepping path: fixed (dt = t_c/50 of the parcel)")
-    print(f"window       fill {a.fill} s, then wear {a.wear} s timed (CPU of the erodem ranks)")
+    print(f"window       fill {a.fill} s, then wear {a.wear} s timed (CPU of the erodem ranks)"
+          + "".join(f"; alpha {k:g} resumed at the fill's end from {p}"
+                    for k, p in restart_from.items()))
+    if a.set:
+        print(f"values       {' '.join(a.set)} (every alpha)")
     rows = []
     t0 = time.time()
     for alpha in a.alphas:
         case_dir = os.path.join(os.path.abspath(a.work), f"alpha{alpha:g}")
-        make_case(gas, case_dir, alpha, a.fill, a.wear)
-        dt, fill, total = write_script(case_dir)
+        make_case(gas, case_dir, alpha, a.fill, a.wear, a.set)
+        dt, fill, total = write_script(case_dir, restart_from.get(alpha))
         marks = run(case_dir, a.erodem, a.np)
         with open(os.path.join(case_dir, "cpu_marks.json"), "w") as f:
             json.dump({"erodem": a.erodem, "np": a.np, "cpu_s_at_step": marks}, f, indent=1)

@@ -5,9 +5,10 @@ Script (no run): the `coarsegraining` line comes before the box (also when resum
 size and contact value in the script is the originals' (LIGGGHTS scales them); the time step is
 the parcel's contact time over steps_per_contact, checked against the damped-oscillator contact
 time of the parcel law computed here (k x alpha, mass x alpha^3, damping for the same e), which is
-alpha times the original's; the feed is the same kg/s; the box leaves room for the skin that
-LIGGGHTS scales by alpha. Study: a sweep over alpha with both friction rules has distinct runs,
-one shared alpha = 1 run and the same mass flow in every run. Run: a small U-bend of alpha = 2
+alpha times the original's; the feed is the same kg/s; the skin is dem.skin at every alpha
+(`neighbor` dem.skin / alpha, which LIGGGHTS scales by alpha). Study: a sweep over alpha with
+both friction rules has distinct runs, one shared alpha = 1 run and the same mass flow in every
+run; the equal-impacts profile's windows grow as alpha^3. Run: a small U-bend of alpha = 2
 parcels on 2 ranks balances (inserted = in flight + out + lost, exactly, counted independently),
 feeds mass flow x time within two batches and counts each particle at alpha^3 originals' mass.
 """
@@ -47,7 +48,8 @@ class CoarseGrainingScript(unittest.TestCase):
         self.assertLess(i_cg, i_box)
         self.assertTrue(lines[i_cg].startswith("coarsegraining 3.0 ") and
                         "friction" not in lines[i_cg], lines[i_cg])
-        for start in ("fix m1 ", "fix m2 ", "fix m3 ", "fix m5 ", "fix pts ", "neighbor "):
+        # (`neighbor` is not: the run's skin stays dem.skin, test_skin_is_the_runs_at_every_alpha)
+        for start in ("fix m1 ", "fix m2 ", "fix m3 ", "fix m5 ", "fix pts "):
             self.assertEqual(line_with(s1, start).split("#")[0], line_with(s3, start).split("#")[0],
                              f"'{start}' must give the originals' values")
         # same kg/s: the feed of insert/stream is a mass rate
@@ -76,15 +78,24 @@ class CoarseGrainingScript(unittest.TestCase):
             self.assertAlmostEqual(c["dt"], tc / v["dem.steps_per_contact"], delta=1e-12 * tc)
             self.assertAlmostEqual(c["parcel_mass"], mp, delta=1e-12 * mp)
 
-    def test_box_room_for_the_scaled_skin(self):
+    def test_skin_is_the_runs_at_every_alpha(self):
+        """Fixed path: `neighbor` dem.skin / alpha, which LIGGGHTS multiplies by alpha, so the
+        run's skin is dem.skin at every alpha (a parcel's mesh lists no wider than an
+        original's); the box grows only by the parcels' longer insertion extrusion and its
+        counting surface keeps the same inset."""
         v1, v3 = values(), values(particles__coarse_graining=3.0)
+        self.assertEqual(dem_script.neighbor_skin(v1), v1["dem.skin"])
+        self.assertAlmostEqual(dem_script.neighbor_skin(v3), v1["dem.skin"] / 3.0, delta=1e-18)
+        self.assertAlmostEqual(dem_script.skin(v3), v1["dem.skin"], delta=1e-18)
+        s3 = dem_script.build(v3, BEND, BOUNDS)
+        self.assertEqual(float(line_with(s3, "neighbor ").split()[1]), v1["dem.skin"] / 3.0)
         lo1, _ = dem_script.box_extent(v1, BOUNDS)
         lo3, _ = dem_script.box_extent(v3, BOUNDS)
         grow = (lo1[0] - lo3[0])
         extra_extrusion = dem_script.insertion_extrusion(v3) - dem_script.insertion_extrusion(v1)
-        self.assertAlmostEqual(grow, 2 * v1["dem.skin"] + extra_extrusion, delta=1e-12)
-        self.assertAlmostEqual(dem_script.box_face_inset(v3) - dem_script.box_face_inset(v1),
-                               2 * v1["dem.skin"], delta=1e-12)
+        self.assertAlmostEqual(grow, extra_extrusion, delta=1e-12)
+        self.assertAlmostEqual(dem_script.box_face_inset(v3), dem_script.box_face_inset(v1),
+                               delta=1e-15)
 
     def test_superquadric_parcels(self):
         """A prolate ellipsoid at alpha 2 is accepted; its template line gives the originals'

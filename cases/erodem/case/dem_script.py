@@ -130,19 +130,25 @@ MULTIRATE_SKIN_REACHES = 8.0
 
 
 def neighbor_skin(v):
-    """The value of LIGGGHTS' `neighbor` command [m]: dem.skin, or under multirate stepping at
-    least MULTIRATE_SKIN_REACHES x the flight speed (the gas bulk velocity, which the particles
-    approach, or their injection velocity if faster) x the free-flight step."""
+    """The value of LIGGGHTS' `neighbor` command [m] (LIGGGHTS multiplies it by alpha under
+    coarse graining): dem.skin / alpha, so that the run's skin is dem.skin at every alpha, or
+    under multirate stepping at least MULTIRATE_SKIN_REACHES x the flight speed (the gas bulk
+    velocity, which the particles approach, or their injection velocity if faster) x the
+    free-flight step. Fixed path: a parcel's mesh neighbour list holds the triangles within
+    its skin, so an alpha-scaled skin made a parcel-step cost more than a particle-step;
+    measured on the U-bend at alpha = 3 (benchmarks/step_cost/cg_bench.py, steady window, full
+    feed), 2 mm is 15 % cheaper per step than 6 mm in spite of 3x the rebuilds, and the wear
+    and impact files are byte-identical (docs/command_coarsegraining.md, "Cost")."""
     if v["dem.stepping"] != "multirate":
-        return v["dem.skin"]
+        return v["dem.skin"] / coarse_graining(v)
     speed = max(v["gas.velocity"], v["particles.velocity"])
     reach = speed * contact_settings(v)["dt"]
     return max(v["dem.skin"], MULTIRATE_SKIN_REACHES * reach)
 
 
 def skin(v):
-    """The neighbour skin [m] the run has: dem.skin is the originals' and LIGGGHTS' `neighbor`
-    scales it by alpha under coarse graining (as LIGGGHTS-PFM)."""
+    """The neighbour skin [m] the run has: LIGGGHTS' `neighbor` value times alpha (it scales
+    the command's value under coarse graining, as LIGGGHTS-PFM): dem.skin on the fixed path."""
     return coarse_graining(v) * neighbor_skin(v)
 
 
