@@ -2,29 +2,32 @@
 # Runs a study (docs/study.md) with Snakemake: gas cases mesh -> cfd -> export once per gas
 # field, particle runs dem -> post linked to them, then the report.
 #   scripts/run_study.sh STUDY.toml [--profile quick|paper] [--out DIR] [--np N]
-#                        [--snakemake-profile DIR] [SNAKEMAKE ARGS...]
+#                        [--set KEY=VALUE]... [--snakemake-profile DIR] [SNAKEMAKE ARGS...]
 # e.g. scripts/run_study.sh cases/ubend/spheres.toml --profile quick
 #      scripts/run_study.sh cases/ubend/spheres.toml --profile quick -n      (dry run: what would run)
 # Default out: runs/study-NAME-PROFILE; --np: MPI ranks per cfd/dem job (default: all cores, one
 # job at a time); --cores is set to the same unless given. Re-running does only what changed.
+# --set: an erodem-case value for every run over the study file's (e.g. dem.stepping=multirate);
+# give it its own --out, or the runs of the study without it are redone.
 # --snakemake-profile: a Snakemake profile, e.g. cases/workflow/slurm for a SLURM cluster.
 # A failing run does not stop the others (--keep-going); the report then waits for a rerun.
 # Builds first (scripts/build.sh) unless ERODEM_NO_BUILD=1.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 if [ $# -lt 1 ] || [ "${1#-}" != "$1" ]; then
-  sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//' >&2
+  sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//' >&2
   exit 2
 fi
 study=$(realpath "$1"); shift
 [ -f "$study" ] || { echo "run_study: error: study file $study not found" >&2; exit 2; }
-profile=quick; out=""; np=$(nproc); extra=(); cores=""
+profile=quick; out=""; np=$(nproc); extra=(); cores=""; sets=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --profile) profile=$2; shift 2 ;;
     --out) out=$(realpath -m "$2"); shift 2 ;;
     --np) np=$2; shift 2 ;;
     --cores|-c) cores=$2; shift 2 ;;
+    --set) sets="${sets:+$sets;}$2"; shift 2 ;;
     --snakemake-profile) extra+=(--profile "$(realpath "$2")"); shift 2 ;;
     *) extra+=("$1"); shift ;;
   esac
@@ -46,6 +49,7 @@ except CaseError as e:
 fi
 mkdir -p "$out"
 config=(study="$study" profile="$profile" np="$np" bin="${ERODEM_BIN:-$top/build/bin}" out="$out")
+[ -z "$sets" ] || config+=(set="$sets")
 # Snakemake's own records (.snakemake/: locks, what ran with which parameters) stay in the study
 exec snakemake -s "$top/cases/workflow/Snakefile" -d "$out" --cores "${cores:-$np}" \
   --config "${config[@]}" --rerun-incomplete --keep-going --printshellcmds "${extra[@]}"

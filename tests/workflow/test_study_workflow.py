@@ -83,6 +83,48 @@ class Expand(unittest.TestCase):
         self.assertEqual(sweeps["size"], ["d100_u20", "d500_u20"])
         self.assertEqual(sweeps["velocity"], ["d500_u20", "d500_u25"])
 
+    def test_overrides_set_every_run(self):
+        # run_study.sh --set KEY=VALUE: one value for every run over the study file's own; the
+        # runs, gas cases and feeds stay those of the study; the manifest records the override
+        plain = expand(TINY, "quick")
+        s = expand(TINY, "quick", overrides=["dem.stepping=multirate"])
+        self.assertNotIn("overrides", plain)   # studies without --set: manifest as before
+        self.assertEqual(s["overrides"], {"dem.stepping": "multirate"})
+        self.assertEqual([r["name"] for r in s["runs"]], [r["name"] for r in plain["runs"]])
+        self.assertEqual([g["sets"] for g in s["gas"]], [g["sets"] for g in plain["gas"]])
+        for a, b in zip(s["runs"], plain["runs"]):
+            self.assertIn("dem.stepping=multirate", a["sets"], a["name"])
+            self.assertEqual(a["mass_flow_kg_s"], b["mass_flow_kg_s"])
+            self.assertEqual([x for x in a["sets"] if not x.startswith("dem.stepping=")],
+                             [x for x in b["sets"] if not x.startswith("dem.stepping=")])
+        # it wins over the profile's value of the same key
+        s = expand(TINY, "quick", overrides=["dem.wear_time=0.008"])
+        self.assertTrue(all(r["wear_time_s"] == 0.008 for r in s["runs"]))
+        for bad, text in ((["particles.diameter=2e-4"], "[[sweeps]] 1 varies that key"),
+                          (["dem.steping=multirate"], "unknown parameter 'dem.steping'"),
+                          (["dem.stepping=adaptive"], "dem.stepping")):
+            with self.assertRaises(CaseError) as cm:
+                expand(TINY, "quick", overrides=bad)
+            self.assertIn(text, str(cm.exception))
+
+    def test_overrides_reach_the_cases(self):
+        # through run_study.sh and the Snakefile: the dry run's `erodem-case new` of every run
+        # carries the --set, no gas case does
+        require_programs("snakemake")
+        out = tempfile.mkdtemp(prefix="erodem_study_set_")
+        try:
+            rc, log = run_study(TINY, out, "--set", "dem.stepping=multirate", "runs_done", "-n")
+        finally:
+            shutil.rmtree(out, ignore_errors=True)
+        self.assertEqual(rc, 0, log[-3000:])
+        news = [(m.group(1), l) for l in log.splitlines()
+                if (m := re.search(r"erodem-case new \S+ (\S+)", l))]
+        runs = [l for case, l in news if "/runs/" in case]
+        gases = [l for case, l in news if "/gas/" in case]
+        self.assertEqual((len(runs), len(gases)), (3, 2), log[-3000:])
+        self.assertTrue(all("--set 'dem.stepping=multirate'" in l for l in runs), runs)
+        self.assertFalse(any("dem.stepping" in l for l in gases), gases)
+
     def test_fill_covers_the_transit(self):
         # cases/ubend/spheres.toml quick: fill = max(0.2 s, 2.9 x L / U) with the pipe centre
         # line L = 2 x 0.82 m + pi x 3.25 x 0.041 m (template legs, R/D, D; hand formula)

@@ -27,7 +27,7 @@ import os
 from erodem.post.study_json import manifest_text, stamped  # noqa: F401  (manifest_text: Snakefile)
 
 from . import particle_shape
-from .params import CaseError, PARAMS, tomllib, validate
+from .params import CaseError, PARAMS, parse_set, tomllib, validate
 from .stage_table import GAS_SECTIONS
 from . import study_resources
 
@@ -97,11 +97,14 @@ def _fmt_set(key, value):
     return f"{key}={value!r}" if not isinstance(value, str) else f"{key}={value}"
 
 
-def expand(path, profile, tasks=None):
+def expand(path, profile, tasks=None, overrides=()):
     """The study of `path` for `profile`: dict with runs, gas cases, sweeps, checks (the
     study.json content, plus `sets` per run/gas case for `erodem-case new --set`).
     tasks: MPI ranks per cfd/dem job; given, the result also holds `job_resources`
-    {rule: {gas or run name: {tasks, mem_mb, runtime}}} (study_resources; not in study.json)."""
+    {rule: {gas or run name: {tasks, mem_mb, runtime}}} (study_resources; not in study.json).
+    overrides: 'key=value' case values set for every run over the study file's own (run_study.sh
+    --set, e.g. dem.stepping=multirate: the same study by another method); recorded in the
+    manifest as `overrides`. A key that a sweep varies cannot be overridden."""
     try:
         with open(path, encoding="utf-8") as f:
             raw = tomllib.loads(f.read())
@@ -127,11 +130,17 @@ def expand(path, profile, tasks=None):
     tvals = _template_values(st["template"])
     base_values = {**tvals, **base}
     nominal = float(base_values["particles.mass_flow"])
+    forced = dict(parse_set(o) for o in overrides)
+    for i, sw in enumerate(raw.get("sweeps", [])):
+        if sw.get("vary") in forced:
+            _fail(path, f"--set {sw['vary']}: [[sweeps]] {i + 1} varies that key; "
+                        "override another key or add a sweep")
 
     runs, order = {}, []
 
     def add_run(sets, name=None):
-        sets = {**base, **{k: v for k, v in prof.items() if k not in PROFILE_KEYS}, **sets}
+        sets = {**base, **{k: v for k, v in prof.items() if k not in PROFILE_KEYS}, **sets,
+                **forced}
         rate = sets.pop("particle_rate", prof.get("particle_rate", 0.0))
         transits = sets.pop("fill_gas_transits", prof.get("fill_gas_transits", 0.0))
         values = _case_values(tvals, sets, path, name or "run")
@@ -241,6 +250,8 @@ def expand(path, profile, tasks=None):
                     "nominal_mass_flow_kg_s": nominal,
                     "gas": list(gas.values()), "runs": run_list, "sweeps": sweeps,
                     "checks": checks}
+    if forced:   # only then: the manifests of studies run without --set stay as they were
+        result["overrides"] = forced
     if tasks is not None:
         table = raw.get("resources", {})
         result["job_resources"] = {
