@@ -247,9 +247,15 @@ def run(case_dir, v, options, printer):
     steps = dem_script.run_steps(v, c["dt"])
     total = steps["total_steps"]
     t_end = total * c["dt"]
-    printer(f"  time step {c['dt']:.4g} s = particle-wall contact time {c['contact_time']:.4g} s"
-            f" / {v['dem.steps_per_contact']}; {total} steps to t = {t_end:.6g} s, wear from "
-            f"t = {steps['fill_steps'] * c['dt']:.6g} s")
+    if c["substeps"] > 1:   # multirate: the step is the free-flight one, contacts at dt_contact
+        printer(f"  multirate: free-flight step {c['dt']:.4g} s = {c['substeps']} x contact step "
+                f"{c['dt_contact']:.4g} s (particle-wall contact time {c['contact_time']:.4g} s / "
+                f"{v['dem.steps_per_contact']}); {total} steps to t = {t_end:.6g} s, wear from "
+                f"t = {steps['fill_steps'] * c['dt']:.6g} s")
+    else:
+        printer(f"  time step {c['dt']:.4g} s = particle-wall contact time "
+                f"{c['contact_time']:.4g} s / {v['dem.steps_per_contact']}; {total} steps to "
+                f"t = {t_end:.6g} s, wear from t = {steps['fill_steps'] * c['dt']:.6g} s")
     resume = resume_point(dem_dir, script, total)
     earlier_rows = []
     if resume is None:
