@@ -96,14 +96,14 @@ void FixNveSuperquadric::initial_integrate(int vflag) {
       angmom[i][k] += dtf * torque[i][k];
     }
     const Eigen::Map<const Eigen::Vector3d> moments(inertia[i]), l(angmom[i]);
+    Eigen::Vector3d w;
     const Eigen::Quaterniond q = superquadric::free_rotation(
-        moments, Eigen::Quaterniond(quat[i][0], quat[i][1], quat[i][2], quat[i][3]), l, dtv);
+        moments, Eigen::Quaterniond(quat[i][0], quat[i][1], quat[i][2], quat[i][3]), l, dtv, &w);
     quat[i][0] = q.w();
     quat[i][1] = q.x();
     quat[i][2] = q.y();
     quat[i][3] = q.z();
-    Eigen::Map<Eigen::Vector3d> w(omega[i]);
-    w = superquadric::angular_velocity(moments, q, l);
+    for (int k = 0; k < 3; ++k) omega[i][k] = w[k];
   }
 }
 

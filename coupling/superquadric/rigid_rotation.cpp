@@ -31,11 +31,12 @@ inline void turn_about_body_axis(int k, double rate, double dt, double q[4], dou
   l[k2] = cos_theta * l2 - sin_theta * l1;
 }
 
-// q <- (cos(phi/2), sin(phi/2) L/|L|) q with phi = |L| dt / moment: the body turns about the
+// q <- (cos(phi/2), sin(phi/2) L/|L|) q with phi = |L| dt / I_m: the body turns about the
 // space-frame L (its body-frame components do not change). No sqrt: tan(phi/4) L/|L| is L times
 // a function of |L|^2.
-inline void turn_about_angmom(const Eigen::Vector3d& angmom, double moment, double dt, double q[4]) {
-  const double scale = 0.25 * dt / moment;  // phi / 4 = scale |L|
+inline void turn_about_angmom(const Eigen::Vector3d& angmom, double inv_moment, double dt,
+                              double q[4]) {
+  const double scale = 0.25 * dt * inv_moment;  // phi / 4 = scale |L|
   const double x2 = scale * scale * angmom.squaredNorm();
   const Eigen::Vector3d tau = (scale * tan_over_x(x2)) * angmom;  // tan(phi/4) L/|L|
   const double t2 = tau.squaredNorm();
@@ -52,14 +53,14 @@ inline void turn_about_angmom(const Eigen::Vector3d& angmom, double moment, doub
 }  // namespace
 
 Eigen::Quaterniond free_rotation(const Eigen::Vector3d& inertia, const Eigen::Quaterniond& q,
-                                 const Eigen::Vector3d& angmom, double dt) {
+                                 const Eigen::Vector3d& angmom, double dt, Eigen::Vector3d* omega) {
   // m: the middle moment; i, j: the other two (for I1 = I2 either equal one is "middle").
   int m = 0;
   if ((inertia[1] - inertia[0]) * (inertia[1] - inertia[2]) <= 0) m = 1;
   else if ((inertia[2] - inertia[0]) * (inertia[2] - inertia[1]) <= 0) m = 2;
   const int i = (m + 1) % 3, j = (m + 2) % 3;
-  const double inv_m = 1.0 / inertia[m];
-  const double rate_i = 1.0 / inertia[i] - inv_m, rate_j = 1.0 / inertia[j] - inv_m;
+  const Eigen::Vector3d inv = inertia.cwiseInverse();
+  const double rate_i = inv[i] - inv[m], rate_j = inv[j] - inv[m];
 
   double qa[4] = {q.w(), q.x(), q.y(), q.z()};
   const Eigen::Vector3d l_body = q.conjugate() * angmom;
@@ -67,11 +68,13 @@ Eigen::Quaterniond free_rotation(const Eigen::Vector3d& inertia, const Eigen::Qu
   if (rate_i != 0.0) turn_about_body_axis(i, rate_i, 0.5 * dt, qa, l);
   if (rate_j != 0.0) turn_about_body_axis(j, rate_j, dt, qa, l);
   if (rate_i != 0.0) turn_about_body_axis(i, rate_i, 0.5 * dt, qa, l);
-  turn_about_angmom(angmom, inertia[m], dt, qa);
+  turn_about_angmom(angmom, inv[m], dt, qa);
   // One Newton step towards |q| = 1 (no sqrt): removes the round-off the products accumulated.
   const double norm2 = qa[0] * qa[0] + qa[1] * qa[1] + qa[2] * qa[2] + qa[3] * qa[3];
   const double fix = 0.5 * (3.0 - norm2);
-  return Eigen::Quaterniond(fix * qa[0], fix * qa[1], fix * qa[2], fix * qa[3]);
+  const Eigen::Quaterniond turned(fix * qa[0], fix * qa[1], fix * qa[2], fix * qa[3]);
+  if (omega) *omega = turned * Eigen::Vector3d(l[0] * inv[0], l[1] * inv[1], l[2] * inv[2]);
+  return turned;
 }
 
 RotationState rigid_rotation_step(const Eigen::Vector3d& inertia, const RotationState& state,

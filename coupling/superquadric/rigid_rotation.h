@@ -29,9 +29,11 @@ struct RotationState {
 
 // Torque-free motion over dt [s] of a body with principal moments inertia [kg m2] (all > 0),
 // orientation q and space-frame angular momentum angmom: the new orientation (unit to round-off;
-// angmom stays as it is).
+// angmom stays as it is). With omega given, also the space-frame angular velocity at the new
+// orientation (= angular_velocity(inertia, new q, angmom), from the step's own body-frame L).
 Eigen::Quaterniond free_rotation(const Eigen::Vector3d& inertia, const Eigen::Quaterniond& q,
-                                 const Eigen::Vector3d& angmom, double dt);
+                                 const Eigen::Vector3d& angmom, double dt,
+                                 Eigen::Vector3d* omega = nullptr);
 
 // One whole step under a torque [N m] held over it (space frame): L += T dt/2, free_rotation over
 // dt, L += T dt/2. A time integrator with a new torque at the end of the step (velocity Verlet)

@@ -196,7 +196,11 @@ TEST(RigidRotation, EnergyAndNormDoNotDrift) {
   // A symplectic step keeps the energy within O(dt^2) of E0 for ever (here ~1e-4), no drift.
   EXPECT_LT(worst, 1e-3);
   EXPECT_LT(worst_norm, 1e-14);
-  // The angular velocity is consistent with L: R I R^T omega = L.
+  // The angular velocity is consistent with L: R I R^T omega = L; free_rotation's own omega
+  // (from its body-frame L) is the same.
   const Vector3d w = sq::angular_velocity(inertia, q, l);
   EXPECT_LT((q * inertia.cwiseProduct(q.conjugate() * w) - l).norm(), 1e-14 * l.norm());
+  Vector3d w_step;
+  const Quaterniond next = sq::free_rotation(inertia, q, l, dt, &w_step);
+  EXPECT_LT((w_step - sq::angular_velocity(inertia, next, l)).norm(), 1e-14 * w.norm());
 }
