@@ -277,7 +277,6 @@ void SuperquadricPairPass::run(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::PairGran* pg, 
     double* const all_hist = first_contact_hist ? first_contact_hist[i] : nullptr;
     const int* jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    const double radi = volume_equivalent_radius(volume[i]);
 
     for (int jj = 0; jj < jnum; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -304,6 +303,8 @@ void SuperquadricPairPass::run(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::PairGran* pg, 
       // The model's view: en from j to i, volume-equivalent radii, the centre distance that gives
       // the true overlap, r_c from each centre to the contact point.
       const physics::Vec3 en = (i_is_a ? -1.0 : 1.0) * vec(c.normal);
+      // Per touching pair, not per particle: the cube root is the pass's dearest call otherwise.
+      const double radi = volume_equivalent_radius(volume[i]);
       const double radj = volume_equivalent_radius(volume[j]);
       const double radsum = radi + radj;
       const double r = radsum - c.overlap;

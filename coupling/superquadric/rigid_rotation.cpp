@@ -13,22 +13,31 @@ inline double tan_over_x(double x2) {
 
 // q <- q (cos(theta/2), sin(theta/2) e_k): the body turns by theta about its own axis k; its
 // body-frame angular momentum l turns by -theta about the same axis. theta = rate * l_k * dt.
-inline void turn_about_body_axis(int k, double rate, double dt, double q[4], double l[3]) {
-  const double x = 0.25 * rate * l[k] * dt;  // theta / 4
+// K is a template argument so that q and l stay in registers (a run-time index spills them).
+template <int K>
+inline void turn_about_axis(double rate, double dt, double q[4], double l[3]) {
+  constexpr int k1 = (K + 1) % 3, k2 = (K + 2) % 3;
+  const double x = 0.25 * rate * l[K] * dt;  // theta / 4
   const double t = x * tan_over_x(x * x);     // tan(theta / 4)
   const double inv = 1.0 / (1.0 + t * t);
   const double c = (1.0 - t * t) * inv, s = 2.0 * t * inv;  // cos, sin of theta / 2
-  const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-  double* v = q + 1;
-  const double w = q[0], vk = v[k], v1 = v[k1], v2 = v[k2];
+  const double w = q[0], vk = q[1 + K], v1 = q[1 + k1], v2 = q[1 + k2];
   q[0] = c * w - s * vk;
-  v[k] = c * vk + s * w;
-  v[k1] = c * v1 + s * v2;
-  v[k2] = c * v2 - s * v1;
+  q[1 + K] = c * vk + s * w;
+  q[1 + k1] = c * v1 + s * v2;
+  q[1 + k2] = c * v2 - s * v1;
   const double cos_theta = c * c - s * s, sin_theta = 2.0 * c * s;
   const double l1 = l[k1], l2 = l[k2];
   l[k1] = cos_theta * l1 + sin_theta * l2;
   l[k2] = cos_theta * l2 - sin_theta * l1;
+}
+
+inline void turn_about_body_axis(int k, double rate, double dt, double q[4], double l[3]) {
+  switch (k) {
+    case 0: turn_about_axis<0>(rate, dt, q, l); break;
+    case 1: turn_about_axis<1>(rate, dt, q, l); break;
+    default: turn_about_axis<2>(rate, dt, q, l); break;
+  }
 }
 
 // q <- (cos(phi/2), sin(phi/2) L/|L|) q with phi = |L| dt / I_m: the body turns about the
@@ -65,9 +74,16 @@ Eigen::Quaterniond free_rotation(const Eigen::Vector3d& inertia, const Eigen::Qu
   double qa[4] = {q.w(), q.x(), q.y(), q.z()};
   const Eigen::Vector3d l_body = q.conjugate() * angmom;
   double l[3] = {l_body.x(), l_body.y(), l_body.z()};
-  if (rate_i != 0.0) turn_about_body_axis(i, rate_i, 0.5 * dt, qa, l);
-  if (rate_j != 0.0) turn_about_body_axis(j, rate_j, dt, qa, l);
-  if (rate_i != 0.0) turn_about_body_axis(i, rate_i, 0.5 * dt, qa, l);
+  if (rate_j == 0.0) {
+    // A symmetric top (or a sphere): the two half turns about i are one turn (l_i is constant).
+    if (rate_i != 0.0) turn_about_body_axis(i, rate_i, dt, qa, l);
+  } else if (rate_i == 0.0) {
+    turn_about_body_axis(j, rate_j, dt, qa, l);
+  } else {
+    turn_about_body_axis(i, rate_i, 0.5 * dt, qa, l);
+    turn_about_body_axis(j, rate_j, dt, qa, l);
+    turn_about_body_axis(i, rate_i, 0.5 * dt, qa, l);
+  }
   turn_about_angmom(angmom, inv[m], dt, qa);
   // One Newton step towards |q| = 1 (no sqrt): removes the round-off the products accumulated.
   const double norm2 = qa[0] * qa[0] + qa[1] * qa[1] + qa[2] * qa[2] + qa[3] * qa[3];
