@@ -87,9 +87,10 @@ def make_case(template, gas, case_dir, sets):
                    stdout=subprocess.DEVNULL)
 
 
-def write_script(case_dir, name="in.bench"):
-    """The dem stage's script with a flushed thermo line every output interval; returns
-    {dt, fill_steps, total_steps, substeps, script}."""
+def write_script(case_dir, name="in.bench", patch=None):
+    """The dem stage's script with a flushed thermo line every output interval (and `patch`, a
+    function of the script text, applied); returns {dt, fill_steps, total_steps, substeps,
+    script}."""
     v = load_case(os.path.join(case_dir, "case.toml"))
     geo = os.path.join(case_dir, "geometry")
     bounds = dem_script.stl_bounds([os.path.join(geo, f"{s}.stl") for s in ("wall", "inlet", "outlet")])
@@ -111,6 +112,8 @@ def write_script(case_dir, name="in.bench"):
                             count=1, flags=re.M)
     script = script.replace("thermo_modify lost ignore norm no",
                             "thermo_modify lost ignore norm no flush yes")
+    if patch:
+        script = patch(script)
     with open(os.path.join(dem, name), "w") as f:
         f.write(script)
     return {"dt": c["dt"], "fill_steps": s["fill_steps"], "total_steps": s["total_steps"],
@@ -192,12 +195,12 @@ def multirate_counts(log):
         return [line.strip() for line in f if line.startswith("fix multirate")]
 
 
-def measure(case_dir, np_=1, perf=None):
+def measure(case_dir, np_=1, perf=None, patch=None):
     """Runs the case's benchmark script (write_script) and returns the window's figures: dt,
     steps, sim_s, cpu (core-s of the window), cpu_all (whole run), inflight_end, ps_global
     (particles in flight x global steps) and, under fix multirate, its counts over the window
     (long, substepped, contact_substeps, rebuilds) and taken = long + contact_substeps."""
-    s = write_script(case_dir)
+    s = write_script(case_dir, patch=patch)
     marks = Run(case_dir, np_, perf=perf).wait()
     fill, total = s["fill_steps"], s["total_steps"]
     if fill not in marks or total not in marks:
