@@ -22,7 +22,8 @@ erodem processes, by working directory). --scale-velocity: a run without a measu
 own takes the rate of the measured run of the same diameter at another gas velocity, times the
 velocity ratio (particles in flight ~ feed x pipe length / gas velocity: study_resources.py);
 marked as scaled. Cost of a run = rate x (fill + wear) of the profile's
-run (the fill at the window's rate: high, the pipe is filling). Wall time on `--cores` cores =
+run, as the dem stage rounds them to whole output intervals (the fill at the window's rate:
+high, the pipe is filling). Wall time on `--cores` cores =
 total / cores: the study's runs side by side at 1 rank each (benchmarks/multirate/throughput.py).
 """
 import argparse
@@ -34,6 +35,7 @@ import sys
 import time
 import tomllib
 
+from erodem.case import dem_script
 from erodem.case.params import load_case
 from erodem.case.study import expand
 
@@ -196,7 +198,9 @@ def main():
         for s in r["sets"]:
             k, val = s.split("=", 1)
             v[k] = type(tmpl[k])(val) if k in tmpl and not isinstance(tmpl[k], str) else val
-        sim = v["dem.fill_time"] + v["dem.wear_time"]
+        # the dem stage's own step counts: fill and window rounded to whole output intervals
+        dt = dem_script.contact_settings(v)["dt"]
+        sim = dem_script.run_steps(v, dt)["total_steps"] * dt
         if r["name"] in by_hand:
             rate, src = float(by_hand[r["name"]]), "--rate"
         elif key(v) in measured:
