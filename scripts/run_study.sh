@@ -5,22 +5,21 @@
 #                        [--snakemake-profile DIR] [SNAKEMAKE ARGS...]
 # e.g. scripts/run_study.sh cases/ubend/spheres.toml --profile quick
 #      scripts/run_study.sh cases/ubend/spheres.toml --profile quick -n      (dry run: what would run)
-# Default out: runs/study-NAME-PROFILE; --np: MPI ranks per cfd/dem job (default 1: the jobs run
-# side by side, more study throughput than one job on all cores: docs/study.md "Throughput");
-# --cores: cores Snakemake fills at once (default: all; with --np N, N per job). Re-running does
-# only what changed.
+# Default out: runs/study-NAME-PROFILE; --np: MPI ranks per cfd/dem job (default 1 with --cores
+# all: jobs side by side, more study throughput than one job on all cores, docs/study.md
+# "Throughput"); with --np N, --cores is N unless given. Re-running does only what changed.
 # --snakemake-profile: a Snakemake profile, e.g. cases/workflow/slurm for a SLURM cluster.
 # A failing run does not stop the others (--keep-going); the report then waits for a rerun.
 # Builds first (scripts/build.sh) unless ERODEM_NO_BUILD=1.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 if [ $# -lt 1 ] || [ "${1#-}" != "$1" ]; then
-  sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//' >&2
+  sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2
   exit 2
 fi
 study=$(realpath "$1"); shift
 [ -f "$study" ] || { echo "run_study: error: study file $study not found" >&2; exit 2; }
-profile=quick; out=""; np=1; extra=(); cores=""
+profile=quick; out=""; np=""; extra=(); cores=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --profile) profile=$2; shift 2 ;;
@@ -31,6 +30,9 @@ while [ $# -gt 0 ]; do
     *) extra+=("$1"); shift ;;
   esac
 done
+# no --np: 1-rank jobs side by side on all cores (docs/study.md "Throughput"); --np N: N ranks
+# per job and, unless --cores says otherwise, one job at a time (as a cluster profile expects)
+if [ -z "$np" ]; then np=1; cores=${cores:-$(nproc)}; else cores=${cores:-$np}; fi
 [ "${ERODEM_NO_BUILD:-0}" = 1 ] || bash "$top/scripts/build.sh" >/dev/null
 source "$top/scripts/env.sh"
 # the Snakefile imports erodem.case.study: the two package roots, as in the build/bin wrappers
@@ -49,5 +51,5 @@ fi
 mkdir -p "$out"
 config=(study="$study" profile="$profile" np="$np" bin="${ERODEM_BIN:-$top/build/bin}" out="$out")
 # Snakemake's own records (.snakemake/: locks, what ran with which parameters) stay in the study
-exec snakemake -s "$top/cases/workflow/Snakefile" -d "$out" --cores "${cores:-$(nproc)}" \
+exec snakemake -s "$top/cases/workflow/Snakefile" -d "$out" --cores "$cores" \
   --config "${config[@]}" --rerun-incomplete --keep-going --printshellcmds "${extra[@]}"
