@@ -5,8 +5,9 @@
 #                        [--set KEY=VALUE]... [--snakemake-profile DIR] [SNAKEMAKE ARGS...]
 # e.g. scripts/run_study.sh cases/ubend/spheres.toml --profile quick
 #      scripts/run_study.sh cases/ubend/spheres.toml --profile quick -n      (dry run: what would run)
-# Default out: runs/study-NAME-PROFILE; --np: MPI ranks per cfd/dem job (default: all cores, one
-# job at a time); --cores is set to the same unless given. Re-running does only what changed.
+# Default out: runs/study-NAME-PROFILE; --np: MPI ranks per cfd/dem job (default 1 with --cores
+# all: jobs side by side, more study throughput than one job on all cores, docs/study.md
+# "Throughput"); with --np N, --cores is N unless given. Re-running does only what changed.
 # --set: an erodem-case value for every run over the study file's (e.g. dem.stepping=multirate);
 # give it its own --out, or the runs of the study without it are redone.
 # --snakemake-profile: a Snakemake profile, e.g. cases/workflow/slurm for a SLURM cluster.
@@ -15,12 +16,12 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 if [ $# -lt 1 ] || [ "${1#-}" != "$1" ]; then
-  sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//' >&2
+  sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//' >&2
   exit 2
 fi
 study=$(realpath "$1"); shift
 [ -f "$study" ] || { echo "run_study: error: study file $study not found" >&2; exit 2; }
-profile=quick; out=""; np=$(nproc); extra=(); cores=""; sets=""
+profile=quick; out=""; np=""; extra=(); cores=""; sets=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --profile) profile=$2; shift 2 ;;
@@ -32,6 +33,9 @@ while [ $# -gt 0 ]; do
     *) extra+=("$1"); shift ;;
   esac
 done
+# no --np: 1-rank jobs side by side on all cores (docs/study.md "Throughput"); --np N: N ranks
+# per job and, unless --cores says otherwise, one job at a time (as a cluster profile expects)
+if [ -z "$np" ]; then np=1; cores=${cores:-$(nproc)}; else cores=${cores:-$np}; fi
 [ "${ERODEM_NO_BUILD:-0}" = 1 ] || bash "$top/scripts/build.sh" >/dev/null
 source "$top/scripts/env.sh"
 # the Snakefile imports erodem.case.study: the two package roots, as in the build/bin wrappers
@@ -51,5 +55,5 @@ mkdir -p "$out"
 config=(study="$study" profile="$profile" np="$np" bin="${ERODEM_BIN:-$top/build/bin}" out="$out")
 [ -z "$sets" ] || config+=(set="$sets")
 # Snakemake's own records (.snakemake/: locks, what ran with which parameters) stay in the study
-exec snakemake -s "$top/cases/workflow/Snakefile" -d "$out" --cores "${cores:-$np}" \
+exec snakemake -s "$top/cases/workflow/Snakefile" -d "$out" --cores "$cores" \
   --config "${config[@]}" --rerun-incomplete --keep-going --printshellcmds "${extra[@]}"
