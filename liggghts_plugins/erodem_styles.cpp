@@ -10,6 +10,7 @@
 #include "command_write_restart.h"
 #include "compute_erotate_superquadric.h"
 #include "fix_cfd_frozen.h"
+#include "fix_insert_sample.h"
 #include "fix_multirate.h"
 #include "fix_wall_gran_facet_merge.h"
 #include "fix_nve_superquadric.h"
@@ -35,6 +36,8 @@ const std::vector<StyleEntry>& plugin_styles() {
       fix_style<FixParticletemplateSuperquadric>(
           "particletemplate/superquadric", "superquadric particles for particledistribution/"
                                            "discrete and insert/* (docs/fix_particletemplate_superquadric.md)"),
+      fix_style<FixInsertSample>("insert/sample", "spheres fed through a circular face, states drawn "
+                                                  "from a development run's sample (docs/fix_insert_sample.md)"),
       fix_style<FixRestartWalltime>("restart/walltime", "a restart file whenever an interval of "
                                                        "wall clock has passed (docs/fix_restart_walltime.md)"),
       compute_style<ComputeErotateSuperquadric>(

@@ -120,3 +120,13 @@ foreach(check homogeneous_drw homogeneous_crw well_mixed every_eddy mpi restart 
   set_tests_properties(plugins_cfd_frozen_dispersion_${check} PROPERTIES LABELS fast TIMEOUT 300
                        ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
 endforeach()
+
+# fix insert/sample: states drawn from a sample file (KS test), mass rate, MPI, restart, bad input.
+set(ERODEM_INSERT_SAMPLE_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/insert_sample_checks.py)
+foreach(check distribution massrate mpi restart errors)
+  add_test(NAME plugins_insert_sample_${check}
+           COMMAND ${ERODEM_PYTHON} ${ERODEM_INSERT_SAMPLE_CHECKS} ${check} --erodem $<TARGET_FILE:erodem>
+                   --mpirun ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(plugins_insert_sample_${check} PROPERTIES LABELS fast TIMEOUT 180
+                       ENVIRONMENT "${ERODEM_PLUGIN_TEST_ENV}")
+endforeach()

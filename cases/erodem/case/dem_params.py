@@ -22,7 +22,8 @@ def _prime_seed(v):
 
 SHAPES = ("sphere", "prolate", "oblate", "superquadric")   # particle_shape.py
 DRAG_LAWS = ("difelice", "holzer_sommerfeld")                # fix cfd/frozen `drag`
-DISPERSION = ("off", "drw", "crw")                           # fix cfd/frozen `dispersion`
+DISPERSION = ("off", "drw", "crw")
+INLETS = ("fixed_speed", "gas_speed", "developed")           # particle inlet state (dem_script)                           # fix cfd/frozen `dispersion`
 
 
 DEM_PARAMS = [
@@ -39,6 +40,14 @@ DEM_PARAMS = [
      "mean initial velocity along the inlet normal (into the pipe)"),
     ("particles.velocity_fluctuation", "float", 1.6, "m/s", "0 <= f < velocity",
      _nonneg, "half-width of the uniform fluctuation added to each velocity component"),
+    ("particles.inlet", "choice", "fixed_speed", "-", ", ".join(INLETS), lambda v: v in INLETS,
+     "particle state at the inlet face: fixed_speed (particles.velocity along the normal +- the "
+     "fluctuation), gas_speed (gas.velocity +- the fluctuation), developed (drawn from the state "
+     "sample particles.inlet_sample by fix insert/sample; docs/fix_insert_sample.md)"),
+    ("particles.inlet_sample", "choice", "", "-", "a CSV path (absolute, or relative to the "
+     "source tree's top)", lambda v: isinstance(v, str),
+     "state sample of a development run for particles.inlet = developed "
+     "(python3 -m erodem.case.inlet_develop; schema docs/fix_insert_sample.md)"),
     # particle shape at the sphere's volume (particle_shape.py; docs/physics.md)
     ("particles.shape", "choice", "sphere", "-", ", ".join(SHAPES), lambda v: v in SHAPES,
      "particle shape, at the volume (mass) of the sphere of particles.diameter; non-spheres are "

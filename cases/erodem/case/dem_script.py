@@ -16,6 +16,7 @@ nve/superquadric, with `surface superquadric` in pair_style gran and fix wall/gr
 bounding radius.
 """
 import math
+import os
 import re
 
 from . import particle_shape
@@ -110,6 +111,33 @@ def run_steps(v, dt):
     return {"fill_steps": fill, "total_steps": fill + parts * every, "out_every": every}
 
 
+def inlet_speed(v):
+    """Mean speed [m/s] the feed gives the particles along the inlet normal (particles.inlet):
+    particles.velocity (fixed_speed, the default), gas.velocity (gas_speed); for developed the
+    gas speed stands for the sample's, which approaches it (used for the extrusion and skin)."""
+    return v["particles.velocity"] if v["particles.inlet"] == "fixed_speed" else v["gas.velocity"]
+
+
+def source_top():
+    """The top of the erodem source tree (cases/erodem/case/ -> ../../..)."""
+    return os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", ".."))
+
+
+def inlet_sample_path(v):
+    """Absolute path of particles.inlet_sample (relative paths from the source tree's top)."""
+    path = v["particles.inlet_sample"]
+    return path if os.path.isabs(path) else os.path.join(source_top(), path)
+
+
+def sample_insert_every(v, dt):
+    """Steps between fix insert/sample's insertions: about 2 particles (parcels) per batch, as the
+    insert/stream batches (insertion_extrusion), and at least every 1e-4 s of flow."""
+    alpha = coarse_graining(v)
+    m = alpha ** 3 * particle_shape.mass(v)
+    period = min(1e-4, 2.0 * m / v["particles.mass_flow"])
+    return max(1, int(round(period / dt)))
+
+
 def insertion_extrusion(v):
     """Length [m] of the volume extruded from the inlet face for fix insert/stream. LIGGGHTS
     inserts one batch each time the mean velocity has carried the previous one through it
@@ -120,7 +148,7 @@ def insertion_extrusion(v):
     alpha = coarse_graining(v)
     m = alpha ** 3 * particle_shape.mass(v)
     period = max(1e-4, 2.0 * m / v["particles.mass_flow"])
-    return max(3.0 * alpha * particle_shape.bounding_diameter(v), v["particles.velocity"] * period)
+    return max(3.0 * alpha * particle_shape.bounding_diameter(v), inlet_speed(v) * period)
 
 
 # dem.stepping multirate: the skin is at least this many free-flight reaches v0 Dt, so that fix
@@ -135,7 +163,7 @@ def neighbor_skin(v):
     approach, or their injection velocity if faster) x the free-flight step."""
     if v["dem.stepping"] != "multirate":
         return v["dem.skin"]
-    speed = max(v["gas.velocity"], v["particles.velocity"])
+    speed = max(v["gas.velocity"], inlet_speed(v))
     reach = speed * contact_settings(v)["dt"]
     return max(v["dem.skin"], MULTIRATE_SKIN_REACHES * reach)
 
@@ -220,7 +248,7 @@ def build(v, bend, bounds, resume_step=None, feed_ended=False):
     sphere = particle_shape.is_sphere(v)
     # LIGGGHTS-PUBLIC's superquadric contact: `surface superquadric` in pair_style gran and wall/gran
     surface = "" if sphere else " surface superquadric"
-    v0, fl = v["particles.velocity"], v["particles.velocity_fluctuation"]
+    v0, fl = inlet_speed(v), v["particles.velocity_fluctuation"]
     n_in = [-x for x in bend["inlet_normal"]]             # into the pipe
     n_out = bend["outlet_normal"]                          # out of the pipe
     s = run_steps(v, dt)
@@ -362,35 +390,48 @@ def build(v, bend, bounds, resume_step=None, feed_ended=False):
     add("# ---- insertion over the inlet face, removal at the outlet face ----")
     add(f"fix inface all mesh/surface/planar file ../geometry/inlet.stl type {WALL_TYPE}")
     add(f"fix outface all mesh/surface file ../geometry/outlet.stl type {WALL_TYPE}")
-    # volume_limit: LIGGGHTS refuses templates under 1e-12 m3 (d < 124 um) as a units guard;
-    # the case table already bounds the diameter, so the limit is set below this particle's
-    if sphere:
-        add(f"fix pts all particletemplate/sphere 32452843 atom_type {PARTICLE_TYPE} "
-            f"density constant {_g(v['particles.density'])} radius constant {_g(0.5 * d)} "
-            f"volume_limit {_g(0.5 * math.pi / 6.0 * d ** 3)}")
+    if v["particles.inlet"] == "developed":
+        # states drawn from a development run's sample (docs/fix_insert_sample.md); its frame:
+        # axis = the flow into the inlet, e1 = toward the bend centre (-start_radial), as the
+        # development run's periodic leg segment (erodem.case.inlet_develop) has it
+        e1 = [-x for x in bend["start_radial"]]
+        add("# states (cross-section position, velocity, spin) drawn from the development run's sample")
+        add(f"fix ins all insert/sample file {inlet_sample_path(v)} massrate "
+            f"{_g(v['particles.mass_flow'])} seed {v['dem.seed']} &")
+        add(f"    centre {' '.join(_g(x) for x in bend['inlet_centre'])} axis "
+            f"{' '.join(_g(x) for x in n_in)} e1 {' '.join(_g(x) for x in e1)} &")
+        add(f"    radius {_g(0.5 * bend['diameter'])} density {_g(v['particles.density'])} "
+            f"type {PARTICLE_TYPE} every {sample_insert_every(v, dt)} mass {_g(mass_total)}")
     else:
-        a, b, cz = particle_shape.half_axes(v)
-        n1, n2 = particle_shape.blockiness(v)
-        add(f"# {particle_shape.describe(v)}; bounding radius "
-            f"{particle_shape.bounding_radius(v) * 1e6:.4g} um")
-        add(f"fix pts all particletemplate/superquadric 32452843 atom_type {PARTICLE_TYPE} "
-            f"density constant {_g(v['particles.density'])} shape constant {_g(a)} {_g(b)} {_g(cz)} "
-            f"blockiness constant {_g(n1)} {_g(n2)} volume_limit {_g(0.5 * particle_shape.volume(v))}")
-    add("fix pdd all particledistribution/discrete 49979687 1 pts 1.0")
-    add(f"# velocity {v0:g} m/s along the inlet normal + uniform fluctuation in [-{fl:g}, {fl:g}] m/s per component"
-        + ("" if sphere else "; orientation uniformly random"))
-    # After its last batch fix insert/stream keeps no next insertion step in the restart file;
-    # defined again, it batches anew from the step it is defined on (empty batches: a warning
-    # and a reneighbouring each), and the final write_restart's init stops the run with
-    # "'start' step can not be before current step" (measured). A resume from such a file
-    # gives a start after the run's end instead: no batch more, the counts (f_ins) from the file.
-    late_start = f" start {total_steps + 1}" if resume_step is not None and feed_ended else ""
-    add(f"fix ins all insert/stream seed {v['dem.seed']} distributiontemplate pdd "
-        f"mass {_g(mass_total)} massrate {_g(v['particles.mass_flow'])}{late_start} &")
-    add("    overlapcheck yes all_in yes &")
-    add(f"    vel uniform {' '.join(_g(v0 * x) for x in n_in)} {' '.join(_g(x) for x in fl_vec)}"
-        + ("" if sphere else " orientation random") + " &")
-    add(f"    insertion_face inface extrude_length {_g(extrude)}")
+        # volume_limit: LIGGGHTS refuses templates under 1e-12 m3 (d < 124 um) as a units guard;
+        # the case table already bounds the diameter, so the limit is set below this particle's
+        if sphere:
+            add(f"fix pts all particletemplate/sphere 32452843 atom_type {PARTICLE_TYPE} "
+                f"density constant {_g(v['particles.density'])} radius constant {_g(0.5 * d)} "
+                f"volume_limit {_g(0.5 * math.pi / 6.0 * d ** 3)}")
+        else:
+            a, b, cz = particle_shape.half_axes(v)
+            n1, n2 = particle_shape.blockiness(v)
+            add(f"# {particle_shape.describe(v)}; bounding radius "
+                f"{particle_shape.bounding_radius(v) * 1e6:.4g} um")
+            add(f"fix pts all particletemplate/superquadric 32452843 atom_type {PARTICLE_TYPE} "
+                f"density constant {_g(v['particles.density'])} shape constant {_g(a)} {_g(b)} {_g(cz)} "
+                f"blockiness constant {_g(n1)} {_g(n2)} volume_limit {_g(0.5 * particle_shape.volume(v))}")
+        add("fix pdd all particledistribution/discrete 49979687 1 pts 1.0")
+        add(f"# velocity {v0:g} m/s along the inlet normal + uniform fluctuation in [-{fl:g}, {fl:g}] m/s per component"
+            + ("" if sphere else "; orientation uniformly random"))
+        # After its last batch fix insert/stream keeps no next insertion step in the restart file;
+        # defined again, it batches anew from the step it is defined on (empty batches: a warning
+        # and a reneighbouring each), and the final write_restart's init stops the run with
+        # "'start' step can not be before current step" (measured). A resume from such a file
+        # gives a start after the run's end instead: no batch more, the counts (f_ins) from the file.
+        late_start = f" start {total_steps + 1}" if resume_step is not None and feed_ended else ""
+        add(f"fix ins all insert/stream seed {v['dem.seed']} distributiontemplate pdd "
+            f"mass {_g(mass_total)} massrate {_g(v['particles.mass_flow'])}{late_start} &")
+        add("    overlapcheck yes all_in yes &")
+        add(f"    vel uniform {' '.join(_g(v0 * x) for x in n_in)} {' '.join(_g(x) for x in fl_vec)}"
+            + ("" if sphere else " orientation random") + " &")
+        add(f"    insertion_face inface extrude_length {_g(extrude)}")
     add(f"fix out all massflow/mesh mesh outface vec_side {' '.join(_g(x) for x in n_out)} "
         "count once delete_atoms yes")
     add("# lost: particles leaving elsewhere (back out of the inlet, through the wall) are counted")

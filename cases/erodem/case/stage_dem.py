@@ -50,6 +50,8 @@ def check_values(v):
         raise CaseError(f"particles.velocity_fluctuation = {v['particles.velocity_fluctuation']!r}"
                         f": must be below particles.velocity = {v['particles.velocity']!r} m/s "
                         "(no particle may start backwards out of the inlet)")
+    if v["particles.inlet"] == "developed":
+        check_inlet_sample(v)
     dt = dem_script.contact_settings(v)["dt"]
     for key in ("dem.output_interval", "dem.restart_interval", "dem.thermo_interval"):
         if v[key] < dt:
@@ -72,6 +74,34 @@ def check_values(v):
             raise CaseError(f"particles.aspect_ratio = {v['particles.aspect_ratio']!r}: the "
                             f"particle's bounding diameter {bd!r} m must be below "
                             f"geometry.diameter / 4 = {0.25 * D!r} m")
+
+
+def check_inlet_sample(v):
+    """particles.inlet = developed: fix insert/sample feeds spheres of the sample's diameters,
+    so the sample must exist and be of this case's particle (docs/fix_insert_sample.md)."""
+    if not v["particles.inlet_sample"]:
+        raise CaseError("particles.inlet = developed needs particles.inlet_sample (the state sample "
+                        "of a development run: python3 -m erodem.case.inlet_develop)")
+    if not particle_shape.is_sphere(v) or dem_script.coarse_graining(v) != 1.0:
+        raise CaseError("particles.inlet = developed: fix insert/sample feeds spheres of the "
+                        "sample's diameter; particles.shape must be sphere and "
+                        "particles.coarse_graining 1")
+    path = dem_script.inlet_sample_path(v)
+    try:
+        with open(path, encoding="utf-8") as f:
+            lines = [l for l in f if l.strip() and not l.startswith("#")]
+    except OSError as e:
+        raise CaseError(f"particles.inlet_sample = {v['particles.inlet_sample']!r}: cannot read "
+                        f"{path}: {e.strerror}")
+    if not lines or lines[0].replace(" ", "").strip() != "x1,x2,ua,u1,u2,wa,w1,w2,diameter":
+        raise CaseError(f"particles.inlet_sample {path}: not a state sample (header "
+                        "x1,x2,ua,u1,u2,wa,w1,w2,diameter: docs/fix_insert_sample.md)")
+    d = v["particles.diameter"]
+    for n, line in enumerate(lines[1:], start=1):
+        dd = float(line.split(",")[-1])
+        if abs(dd - d) > 1e-6 * d:
+            raise CaseError(f"particles.inlet_sample {path}: row {n} has diameter {dd!r} m, the "
+                            f"case particles.diameter = {d!r} m")
 
 
 _THERMO = re.compile(r"^\s*(\d+)\s+(\S+)\s+(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$")
