@@ -140,43 +140,51 @@ def script(v, field, feed_rate, feed_time, run_time, dump_every, np_ranks):
     return "\n".join(L) + "\n"
 
 
-def crossings(dump_path, x_face, distances):
-    """{s: array of rows (x1, x2, ua, u1, u2, wa, w1, w2, diameter)} of the particles crossing
-    the plane at travelled distance s (xu = x_face + s), linearly interpolated between the two
-    dumps around the crossing; each particle once per plane (its first crossing)."""
+def dump_blocks(dump_path):
+    """The (n, 11) arrays of a `dump custom ... id xu y z vx vy vz omegax omegay omegaz radius`
+    file, one per dump, rows sorted by id (dump_modify sort id)."""
     import numpy as np
-    prev = {}     # id -> last row
-    out = {s: {} for s in distances}
     with open(dump_path, encoding="utf-8") as f:
         while True:
             line = f.readline()
             if not line:
-                break
+                return
             if not line.startswith("ITEM: NUMBER OF ATOMS"):
                 continue
             n = int(f.readline())
-            f.readline()   # ITEM: BOX BOUNDS
-            for _ in range(3):
+            for _ in range(5):   # BOX BOUNDS + 3 lines, ATOMS header
                 f.readline()
-            f.readline()   # ITEM: ATOMS ...
-            block = np.loadtxt([f.readline() for _ in range(n)], ndmin=2) if n else np.zeros((0, 11))
-            for row in block:
-                pid = int(row[0])
-                p = prev.get(pid)
-                if p is not None:
-                    sa, sb = p[1] - x_face, row[1] - x_face
-                    for s in distances:
-                        if sa < s <= sb and pid not in out[s]:
-                            w = (s - sa) / (sb - sa)
-                            q = p + w * (row - p)
-                            out[s][pid] = [q[2], q[3], q[4], q[5], q[6], q[7], q[8], q[9],
-                                           2 * q[10]]
-                prev[pid] = row
-    return {s: np.array(sorted_rows(d)) for s, d in out.items()}
+            text = "".join(f.readline() for _ in range(n))
+            yield np.fromstring(text, sep=" ").reshape(n, 11) if n else np.zeros((0, 11))
 
 
-def sorted_rows(d):
-    return [d[k] for k in sorted(d)]
+def crossings(dump_path, x_face, distances):
+    """{s: array of rows (x1, x2, ua, u1, u2, wa, w1, w2, diameter)} of the particles crossing
+    the plane at travelled distance s (xu = x_face + s), linearly interpolated between the two
+    dumps around the crossing; each particle once per plane (its first crossing), by id."""
+    import numpy as np
+    out = {s: [] for s in distances}
+    seen = {s: set() for s in distances}
+    prev = None
+    for block in dump_blocks(dump_path):
+        if prev is not None and len(block) and len(prev):
+            ids = block[:, 0]
+            k = np.searchsorted(prev[:, 0], ids)
+            ok = (k < len(prev)) & (prev[np.minimum(k, len(prev) - 1), 0] == ids)
+            a, b = prev[k[ok]], block[ok]
+            sa, sb = a[:, 1] - x_face, b[:, 1] - x_face
+            for s in distances:
+                hit = (sa < s) & (sb >= s)
+                for r in np.nonzero(hit)[0]:
+                    pid = int(b[r, 0])
+                    if pid in seen[s]:
+                        continue
+                    seen[s].add(pid)
+                    w = (s - sa[r]) / (sb[r] - sa[r])
+                    q = a[r] + w * (b[r] - a[r])
+                    out[s].append([q[2], q[3], q[4], q[5], q[6], q[7], q[8], q[9], 2 * q[10]])
+        prev = block
+    return {s: np.array(rows).reshape(-1, 9) for s, rows in out.items()}
 
 
 def statistics(rows, R):

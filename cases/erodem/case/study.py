@@ -232,6 +232,12 @@ def expand(path, profile, tasks=None):
             "rate_scale": nominal / r["mass_flow"],
             "coarse_graining": v["particles.coarse_graining"], "cg_friction": v["dem.cg_friction"],
             "fill_time_s": v["dem.fill_time"], "wear_time_s": v["dem.wear_time"]})
+    references = st.get("reference_peaks", [])
+    if not (isinstance(references, list) and all(
+            isinstance(r, dict) and set(r) == {"label", "angle_deg"} and isinstance(r["label"], str)
+            and isinstance(r["angle_deg"], (int, float)) for r in references)):
+        _fail(path, "[study] reference_peaks: a list of { label = \"...\", angle_deg = A } (peak "
+                    "angles of other methods or measurements, drawn in the penetration report)")
     report = st.get("report", "erodem-report")
     if report not in REPORTS:
         _fail(path, f"[study] report = '{report}' unknown; allowed: {', '.join(REPORTS)}")
@@ -240,7 +246,9 @@ def expand(path, profile, tasks=None):
                     "report": report, "profile": profile, "profile_values": prof,
                     "nominal_mass_flow_kg_s": nominal,
                     "gas": list(gas.values()), "runs": run_list, "sweeps": sweeps,
-                    "checks": checks}
+                    "checks": checks,
+                    "reference_peaks": [{"label": r["label"], "angle_deg": float(r["angle_deg"])}
+                                        for r in references]}
     if tasks is not None:
         table = raw.get("resources", {})
         result["job_resources"] = {

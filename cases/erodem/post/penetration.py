@@ -75,12 +75,22 @@ def penetration_report(study_dir, out_dir=None):
             "measure": "extrados penetration rate / particle mass flow of the run (m/kg); "
                        "s.e. from batch means over the sub-windows (docs/post.md)"}
     write_csv(os.path.join(out_dir, "penetration_per_mass.csv"), header, cols, meta)
-    _plot(curves, os.path.join(out_dir, "penetration_per_mass.png"), study.title)
-    _markdown(study, rows, out_dir)
+    references = reference_peaks(study.root)
+    _plot(curves, os.path.join(out_dir, "penetration_per_mass.png"), study.title, references)
+    _markdown(study, rows, out_dir, references)
     return rows
 
 
-def _plot(curves, path, title):
+def reference_peaks(study_dir):
+    """[(label, angle_deg)] of the study's [study] reference_peaks (other methods' or measured
+    peak angles, study.json), drawn as vertical lines."""
+    import json
+    with open(os.path.join(study_dir, "study.json"), encoding="utf-8") as f:
+        d = json.load(f)
+    return [(str(r["label"]), float(r["angle_deg"])) for r in d.get("reference_peaks", [])]
+
+
+def _plot(curves, path, title, references=()):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -88,6 +98,9 @@ def _plot(curves, path, title):
     for name, x, lo, hi, y, s in curves:
         ax.plot(x, y, "-", label=name)
         ax.fill_between(x, y - s, y + s, alpha=0.25, linewidth=0)
+    for k, (label, angle) in enumerate(references):
+        ax.axvline(angle, color="k", ls=("--", ":", "-.")[k % 3], lw=1.0,
+                   label=f"{label}: peak {angle:g} deg")
     ax.set_xlabel("bend angle (deg)")
     ax.set_ylabel("extrados penetration per mass of sand (m/kg)")
     ax.set_title(title or "penetration per mass of sand", fontsize=10)
@@ -102,7 +115,7 @@ def _fmt_s(v):
     return "-" if v is None or not math.isfinite(v) else f"{v:.0f} s"
 
 
-def _markdown(study, rows, out_dir):
+def _markdown(study, rows, out_dir, references=()):
     u = platform.uname()
     lines = [f"# {study.title}", "",
              f"Study `{study.name}`, profile `{study.profile}` "
@@ -121,6 +134,9 @@ def _markdown(study, rows, out_dir):
                      f"{r['peak_sem_m_kg']:.1e} | {r['window_s']:.3g} ({r['sub_windows']} sub) | "
                      f"{r['impacts']:.0f} | {r['mass_flow_kg_s']:.3e} | {_fmt_s(r['gas_s'])} | "
                      f"{_fmt_s(r['dem_s'])} | {_fmt_s(r['post_s'])} |")
+    if references:
+        lines += ["", "Reference peak angles (vertical lines in the figure): " + "; ".join(
+            f"{label}: {angle:g} deg" for label, angle in references) + "."]
     lines += ["", "Data: [penetration_per_mass.csv](penetration_per_mass.csv). Wall times are "
               "those of the stages as run (`logs/*.json` of each case)."]
     with open(os.path.join(out_dir, "report.md"), "w", encoding="utf-8") as f:
