@@ -69,6 +69,22 @@ class Penetration(unittest.TestCase):
         self.assertTrue(os.path.isfile(os.path.join(self.tmp, "report",
                                                     "penetration_per_mass.png")))
 
+    def test_reference_peaks_listed(self):
+        # [study] reference_peaks of the study file (study.json): drawn and listed in the report
+        theta = np.arange(0.0, 90.0, 3.0) + 1.5
+        write_study(self.tmp, [("a", 5e-5, 1e-9 * np.exp(-0.5 * ((theta - 46.5) / 8.0) ** 2))])
+        path = os.path.join(self.tmp, "study.json")
+        with open(path) as f:
+            d = json.load(f)
+        d["reference_peaks"] = [{"label": "OpenFOAM peer", "angle_deg": 53.0}]
+        with open(path, "w") as f:
+            json.dump(d, f)
+        from erodem.post.penetration import penetration_report, reference_peaks
+        self.assertEqual(reference_peaks(self.tmp), [("OpenFOAM peer", 53.0)])
+        penetration_report(self.tmp)
+        md = open(os.path.join(self.tmp, "report", "report.md")).read()
+        self.assertIn("Reference peak angles (vertical lines in the figure): OpenFOAM peer: 53 deg.", md)
+
     def test_bad_input(self):
         require_tools("erodem-penetration")
         rc, out = tool(self.tmp)

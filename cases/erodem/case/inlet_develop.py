@@ -33,13 +33,20 @@ SAMPLE_COLUMNS = "x1,x2,ua,u1,u2,wa,w1,w2,diameter"
 # The segment of the inlet leg (x from -inlet_length to 0 in the case frame, docs/case_geometry.md)
 SEGMENT = (-0.5, -0.1)    # m: 4 D upstream of the bend (its pressure field reaches ~1-2 D)
 FEED_X = -0.45            # m: the feed face inside the periodic segment
-AROUND = 64               # facets around the pipe wall
 ALONG = 16                # facet rings along the segment
 
 
-def pipe_stl(radius, x0, x1, around=AROUND, along=ALONG):
-    """ASCII STL of the open cylinder of `radius` about the x axis from x0 to x1, normals inward
-    (towards the axis, where the particles are)."""
+def wall_polygon(v):
+    """Vertices around the case's pipe wall: its mesh's cells around (a multiple of 4, at the
+    mesh scale), vertices at 2 pi i / n from +y as erodem_gas writes geometry/wall.stl (elbow90:
+    32, checked against its wall.stl). The development pipe is the same polygon, so that the
+    sample's positions near the wall fit the case's wall."""
+    return max(4, int(round(v["mesh.cells_around"] * v["mesh.scale"] / 4.0)) * 4)
+
+
+def pipe_stl(radius, x0, x1, around, along=ALONG):
+    """ASCII STL of the open polygonal pipe (`around` vertices on the circle of `radius`, one at
+    +y) about the x axis from x0 to x1, normals inward (towards the axis, where the particles are)."""
     lines = ["solid pipe"]
     for j in range(along):
         xa, xb = x0 + (x1 - x0) * j / along, x0 + (x1 - x0) * (j + 1) / along
@@ -232,7 +239,7 @@ def main(argv=None):
                      "the case's feed: particles.velocity along the axis +- "
                      "particles.velocity_fluctuation, uniform over the face")
         with open(os.path.join(a.out, "pipe.stl"), "w", encoding="utf-8") as f:
-            f.write(pipe_stl(R, *SEGMENT))
+            f.write(pipe_stl(R, *SEGMENT, wall_polygon(v)))
         # long enough for the slowest fed particle to travel `length` at ~ the gas speed after
         # its acceleration (a 0.1 s margin)
         run_time = a.feed_time + 0.1 + a.length / (0.8 * v["gas.velocity"])
