@@ -23,10 +23,10 @@ endforeach()
 add_test(NAME multirate_compare_studies COMMAND ${ERODEM_PYTHON} -m unittest -v test_compare_studies
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(multirate_compare_studies PROPERTIES LABELS fast TIMEOUT 120
-                     ENVIRONMENT "PYTHONPATH=${ERODEM_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1")
+                     ENVIRONMENT "PYTHONPATH=${ERODEM_PYTHONPATH}:${PROJECT_SOURCE_DIR}/benchmarks/multirate;PYTHONDONTWRITEBYTECODE=1")
 # No wall contact missed on the generated U-bend wall: 2,000 random ballistic trajectories near the
 # wall, fixed against multirate (the full 1e5 once by hand: docs/multirate.md).
 add_test(NAME multirate_ubend_contacts COMMAND ${ERODEM_PYTHON} -m unittest -v test_ubend_contacts
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(multirate_ubend_contacts PROPERTIES LABELS fast TIMEOUT 600
-                     ENVIRONMENT "PYTHONPATH=${ERODEM_PYTHONPATH}:${ERODEM_TEST_SUPPORT};ERODEM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};PYTHONDONTWRITEBYTECODE=1")
+                     ENVIRONMENT "PYTHONPATH=${ERODEM_PYTHONPATH}:${ERODEM_TEST_SUPPORT}:${PROJECT_SOURCE_DIR}/tests/dem:${PROJECT_SOURCE_DIR}/benchmarks/multirate;ERODEM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};PYTHONDONTWRITEBYTECODE=1")

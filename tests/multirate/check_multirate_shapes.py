@@ -44,8 +44,7 @@ import sys
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import check_multirate as cm  # noqa: E402  (helpers: scripts, dumps, wear files, checks)
+import check_multirate as cm  # noqa: E402  (beside this script: scripts, dumps, wear files, checks)
 import reference_contact as ref  # noqa: E402  (tests/plugins/wear_siem, on PYTHONPATH)
 import superquadric_wall_checks as sqw  # noqa: E402  (tests/plugins, on PYTHONPATH)
 

@@ -2,8 +2,10 @@
 """No wall contact missed by `fix multirate` on the generated U-bend wall (issue 12, "Checks it must
 pass"), by ctest (a small count) and once by hand with the full count (docs/multirate.md):
 
-  check_ubend_contacts.py --erodem BIN/erodem --case-tool BIN/erodem-case [--count 100000]
-                          [--np N] [--seed S] [--keep DIR]
+  PYTHONPATH=cases:flowfield_export:tests/dem:benchmarks/multirate \
+    tests/multirate/check_ubend_contacts.py --erodem BIN/erodem --case-tool BIN/erodem-case
+                          [--count 100000] [--np N] [--seed S] [--keep DIR]
+  (from the repository root; ctest sets the same PYTHONPATH)
 
 One default U-bend case is made and meshed (erodem-case new ubend; run --until mesh: its
 geometry/wall.stl, 10,240 triangles). COUNT spheres of the default grain (150 um sand) start at
@@ -44,8 +46,7 @@ import tempfile
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "dem"))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "benchmarks", "multirate"))
+# tests/dem and benchmarks/multirate come on PYTHONPATH (tests/multirate/CMakeLists.txt)
 import dem_util as du  # noqa: E402  (the dem stage's contact block of a case)
 from near_wall_fraction import WallDistance  # noqa: E402  (gap to the facets themselves)
 from erodem_gas.polymesh import read_stl_vertices  # noqa: E402

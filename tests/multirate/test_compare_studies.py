@@ -10,15 +10,13 @@ import csv
 import io
 import os
 import shutil
-import sys
 import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
 REF = os.path.join(REPO, "cases", "ubend", "results", "spheres-quick")
-sys.path.insert(0, os.path.join(REPO, "benchmarks", "multirate"))
-import compare_studies as cs  # noqa: E402
+import compare_studies as cs  # noqa: E402  (benchmarks/multirate, on PYTHONPATH)
 
 RUN = "d150_u30.48"
 
