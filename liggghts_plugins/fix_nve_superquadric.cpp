@@ -8,7 +8,7 @@
 #include "atom.h"
 #include "error.h"
 #include "modify.h"
-#include "superquadric/rigid_rotation.h"
+#include "multirate_rotation.h"
 
 namespace erodem::plugins {
 
@@ -93,17 +93,9 @@ void FixNveSuperquadric::initial_integrate(int vflag) {
     for (int k = 0; k < 3; ++k) {
       v[i][k] += dtfm * f[i][k];
       x[i][k] += dtv * v[i][k];
-      angmom[i][k] += dtf * torque[i][k];
     }
-    const Eigen::Map<const Eigen::Vector3d> moments(inertia[i]), l(angmom[i]);
-    Eigen::Vector3d w;
-    const Eigen::Quaterniond q = superquadric::free_rotation(
-        moments, Eigen::Quaterniond(quat[i][0], quat[i][1], quat[i][2], quat[i][3]), l, dtv, &w);
-    quat[i][0] = q.w();
-    quat[i][1] = q.x();
-    quat[i][2] = q.y();
-    quat[i][3] = q.z();
-    for (int k = 0; k < 3; ++k) omega[i][k] = w[k];
+    multirate_rotation::first_half(dtv, 2.0 * dtf, torque[i], inertia[i], quat[i], angmom[i],
+                                   omega[i]);
   }
 }
 
@@ -117,14 +109,9 @@ void FixNveSuperquadric::final_integrate() {
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / rmass[i];
-    for (int k = 0; k < 3; ++k) {
-      v[i][k] += dtfm * f[i][k];
-      angmom[i][k] += dtf * torque[i][k];
-    }
-    const Eigen::Quaterniond q(quat[i][0], quat[i][1], quat[i][2], quat[i][3]);
-    const Eigen::Map<const Eigen::Vector3d> moments(inertia[i]), l(angmom[i]);
-    Eigen::Map<Eigen::Vector3d> w(omega[i]);
-    w = superquadric::angular_velocity(moments, q, l);
+    for (int k = 0; k < 3; ++k) v[i][k] += dtfm * f[i][k];
+    multirate_rotation::second_half(2.0 * dtf, torque[i], inertia[i], quat[i], angmom[i],
+                                    omega[i]);
   }
 }
 

@@ -4,9 +4,9 @@
 // rotation of coupling/superquadric/rigid_rotation.h) takes them in its initial_integrate and
 // final_integrate.
 //
-// Why an adapter: fix nve/superquadric loops over all atoms of its group, and fix multirate needs
-// one particle at a time (long step or sub-step) on LIGGGHTS' per-atom arrays. Should fix
-// nve/superquadric's default change, only this file follows it.
+// Both fixes call it per particle on LIGGGHTS' per-atom arrays (fix nve/superquadric for every atom
+// of its group, fix multirate for one particle's long step or sub-step), so the two paths share
+// one rotation step.
 #pragma once
 
 namespace erodem::plugins::multirate_rotation {
